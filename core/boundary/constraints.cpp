@@ -30,6 +30,7 @@ const Vec3 kAxes[3] = {{1, 0, 0}, {0, 1, 0}, {0, 0, 1}};
 Constraints build_constraints(const std::vector<SupportSpec>& supports, const geometry::Discretised& disc) {
   const std::size_t np = disc.model.particles.size();
   std::vector<std::vector<Vec3>> ct(np), cr(np);
+  std::vector<int> rotation_edge(np, -1);
   Constraints c;
   c.velocity.assign(np, {0, 0, 0});
   for (std::size_t i = 0; i < supports.size(); ++i) {
@@ -83,16 +84,26 @@ Constraints build_constraints(const std::vector<SupportSpec>& supports, const ge
         }
         case SupportType::Free: break;
       }
+      if (rotation_edge[a] < 0 && !cr[a].empty()) rotation_edge[a] = edge_index;
       c.edge_particles[s.edge].push_back(a);
       for (std::size_t k = before; k < ct[a].size(); ++k) c.field.rows.push_back({a, ct[a][k], 0.0, edge_index});
     }
   }
+  c.rotation_field.edges = c.field.edges;
   for (auto& row : c.field.rows) row.velocity = dot(row.dir, c.velocity[row.particle]);
   c.free_t.resize(np), c.free_r.resize(np), c.any.assign(np, 0);
   for (std::size_t a = 0; a < np; ++a) {
     c.free_t[a] = free_projector(ct[a]);
     c.free_r[a] = free_projector(cr[a]);
-    c.rot_dirs.push_back(cr[a]);
+    // Constrained rotation axes e -> directions f = e x n in which the director is held
+    // (orthonormalised: a clamped particle has two, the drilling axis adds none).
+    std::vector<Vec3> held;
+    for (const Vec3& e : cr[a]) {
+      Vec3 f = cross(e, disc.model.particles.normal[a]);
+      for (const Vec3& g : held) f = f - dot(f, g) * g;
+      if (norm(f) > 1e-6) held.push_back(normalized(f));
+    }
+    for (const Vec3& f : held) c.rotation_field.rows.push_back({static_cast<int>(a), f, 0.0, rotation_edge[a]});
     c.any[a] = !ct[a].empty() || !cr[a].empty();
   }
   return c;

@@ -1,7 +1,7 @@
 #pragma once
-// Supports on named edges as per-particle constraints: the translational and rotational
-// velocity components along constrained directions are prescribed (zero except for a
-// prescribed-velocity edge); accelerations along them are removed.
+// Supports on named edges: the translational and rotational velocity components along the
+// constrained directions of each edge particle are prescribed on the MLS field (zero except
+// for a prescribed-velocity edge); see field_constraints.hpp.
 #include <array>
 #include <map>
 #include <string>
@@ -24,23 +24,17 @@ struct Constraints {
   // Translations: constrained on the MLS field (rows without shape functions yet: prepare()
   // fills support/shape and finalises). free_t is the nodal projector, used only for estimates.
   FieldConstraints field;
-  std::vector<Mat3> free_t;     // projector onto the free translation directions (nodal)
-  std::vector<Mat3> free_r;     // projector onto the free rotation directions (reference frame)
-  std::vector<std::vector<Vec3>> rot_dirs;  // constrained rotation directions (orthonormal)
-  // Free part of an angular vector w at particle a whose current director is d: w minus its
-  // components in span{d, constrained directions} (Gram-Schmidt, so the result is exactly
-  // perpendicular to d and to every constrained direction).
-  Vec3 free_rotation(int a, const Vec3& d, Vec3 w) const {
-    Vec3 basis[4];
-    int n = 0;
-    basis[n++] = normalized(d);
-    for (const Vec3& e : rot_dirs[a]) {
-      Vec3 v = e;
-      for (int k = 0; k < n; ++k) v = v - dot(v, basis[k]) * basis[k];
-      if (norm(v) > 1e-8 && n < 3) basis[n++] = normalized(v);
-    }
-    for (int k = 0; k < n; ++k) w = w - dot(w, basis[k]) * basis[k];
-    return w;
+  // Rotations: rows (edge particle, direction f = e x n for each constrained rotation axis e)
+  // on the interpolated director; prepare() fills support/shape and finalises.
+  FieldConstraints rotation_field;
+  // Nodal descriptions of the same supports (projectors onto the free directions at each edge
+  // particle), for estimates and tests; the dynamics use the field constraints.
+  std::vector<Mat3> free_t;     // free translation directions
+  std::vector<Mat3> free_r;     // free rotation directions (reference frame)
+  // The 5-DOF shell has no drilling rotation: the part of w perpendicular to the director d.
+  static Vec3 free_rotation(const Vec3& d, const Vec3& w) {
+    const Vec3 n = normalized(d);
+    return w - dot(w, n) * n;
   }
   std::vector<Vec3> velocity;   // prescribed translational velocity (m/s), constrained part used
   std::vector<char> any;        // particle has some constraint

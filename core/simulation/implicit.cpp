@@ -156,6 +156,7 @@ Solver::ImplicitReport Solver::solve_implicit(int load_steps, double tol, int ma
   const auto I = influence_sets(T, n_);
   const auto classes = linear_ ? std::vector<std::vector<int>>{} : colour(I);
   const auto& fc = s_.constraints.field;
+  const auto& rc = s_.constraints.rotation_field;
   ImplicitReport rep;
   rep.colours = static_cast<int>(classes.size());
   std::vector<Vec3> rt0, rr0, rtp, rrp, rtm, rrm;
@@ -172,14 +173,15 @@ Solver::ImplicitReport Solver::solve_implicit(int load_steps, double tol, int ma
         const Vec3 d = linear_ ? P.normal[a] : dir_[a];
         int n = 0;
         for (const Vec3& e : {P.tangent1[a], P.tangent2[a], cross(d, P.tangent1[a])}) {
-          Vec3 v = s_.constraints.free_rotation(static_cast<int>(a), d, e);
+          Vec3 v = boundary::Constraints::free_rotation(d, e);
           for (int k = 0; k < n; ++k) v = v - dot(v, rb[a][k]) * rb[a][k];
           if (norm(v) > 1e-6 && n < 2) rb[a][n++] = normalized(v);
         }
         nrot[a] = n;
         first[a + 1] = first[a] + 3 + n;
       }
-      const int ndof = first[n_], nrow = static_cast<int>(fc.rows.size());
+      const int ndof = first[n_], ntr = static_cast<int>(fc.rows.size());
+      const int nrow = ntr + static_cast<int>(rc.rows.size());
       residual_vectors(rt0, rr0);
       Eigen::VectorXd rhs = Eigen::VectorXd::Zero(ndof + nrow);
       double r2 = 0, f2 = 0;
@@ -189,11 +191,9 @@ Solver::ImplicitReport Solver::solve_implicit(int load_steps, double tol, int ma
       }
       // Residual measure as in the explicit path: forces, and moments over the spacing,
       // with the support reactions removed (they are what the multipliers carry).
-      std::vector<Vec3> acc_free = acc_;
       for (std::size_t a = 0; a < n_; ++a) {
-        const Vec3 ra = s_.mass[a] * acc_free[a];
-        r2 += dot(ra, ra);
-        for (int k = 0; k < nrot[a]; ++k) r2 += std::pow(dot(rr0[a], rb[a][k]) / h, 2);
+        const Vec3 ra = s_.mass[a] * acc_[a], ma = (s_.inertia[a] / h) * alpha_[a];
+        r2 += dot(ra, ra) + dot(ma, ma);
       }
       rep.residual = f2 > 0 ? std::sqrt(r2 / f2) : std::sqrt(r2);
       if (progress) progress(rep.iterations, rep.residual);
@@ -242,13 +242,29 @@ Solver::ImplicitReport Solver::solve_implicit(int load_steps, double tol, int ma
         }
       }
       // Constraint rows: C du = prescribed - current field value (zero for fixed supports).
-      for (int r = 0; r < nrow; ++r) {
+      // Rotation rows: f . (interpolated director - reference) held at zero, linearised in the
+      // free rotation parameters (coefficients of the current state, compute_accelerations).
+      for (int r = 0; r < static_cast<int>(rc.rows.size()); ++r) {
+        double current = 0;
+        for (int k = rc.support.offset[r]; k < rc.support.offset[r + 1]; ++k) {
+          const int j = rc.support.index[k];
+          for (int kk = 0; kk < nrot[j]; ++kk) {
+            const double v = dot(rc.coef[k], rb[j][kk]);
+            trip.emplace_back(ndof + ntr + r, first[j] + 3 + kk, v);
+            trip.emplace_back(first[j] + 3 + kk, ndof + ntr + r, v);
+          }
+          const Vec3 change = linear_ ? dir_[j] : dir_[j] - P.normal[j];
+          current += rc.shape[k] * dot(rc.rows[r].dir, change);
+        }
+        rhs[ndof + ntr + r] = -current;
+      }
+      for (int r = 0; r < ntr; ++r) {
         double current = 0;
         for (int k = fc.support.offset[r]; k < fc.support.offset[r + 1]; ++k) {
           const int j = fc.support.index[k];
           for (int c = 0; c < 3; ++c) {
-            trip.emplace_back(ndof + r, first[j] + c, fc.shape[k] * fc.rows[r].dir[c]);
-            trip.emplace_back(first[j] + c, ndof + r, fc.shape[k] * fc.rows[r].dir[c]);
+            trip.emplace_back(ndof + r, first[j] + c, fc.coef[k][c]);
+            trip.emplace_back(first[j] + c, ndof + r, fc.coef[k][c]);
           }
           current += fc.shape[k] * dot(fc.rows[r].dir, u_[j]);
         }

@@ -85,8 +85,7 @@ void add_smoothing(Setup& s) {
 }
 
 // MLS shape functions at the constrained edge particles (see field_constraints.hpp).
-void add_field_constraints(Setup& s) {
-  boundary::FieldConstraints& fc = s.constraints.field;
+void fill_field_shapes(const Setup& s, boundary::FieldConstraints& fc) {
   const ParticleSet& P = s.disc.model.particles;
   std::vector<Vec3> where;
   std::vector<double> radius;
@@ -106,7 +105,13 @@ void add_field_constraints(Setup& s) {
     fc.shape.insert(fc.shape.end(), sh.N.begin(), sh.N.end());
     fc.support.offset.push_back(static_cast<int>(fc.support.index.size()));
   }
-  fc.finalise(s.mass, P.size());
+}
+
+void add_field_constraints(Setup& s) {
+  fill_field_shapes(s, s.constraints.field);
+  s.constraints.field.finalise(s.mass, s.disc.model.particles.size());
+  fill_field_shapes(s, s.constraints.rotation_field);
+  s.constraints.rotation_field.finalise_rotations(s.inertia, s.disc.model.particles.normal);
 }
 
 int nearest_particle(const ParticleSet& P, const Vec3& where) {
@@ -227,10 +232,15 @@ StableStep stable_step(const Setup& s) {
   std::vector<Vec3> u(n), th(n), dd(n);
   unsigned seed = 12345u;
   auto rnd = [&seed]() { seed = seed * 1664525u + 1013904223u; return (seed >> 8) / 16777216.0 - 0.5; };
-  for (std::size_t a = 0; a < n; ++a) {
-    u[a] = boundary::mat_vec(s.constraints.free_t[a], {rnd(), rnd(), rnd()});
-    th[a] = boundary::mat_vec(s.constraints.free_r[a], {rnd(), rnd(), rnd()});
-  }
+  for (std::size_t a = 0; a < n; ++a) u[a] = {rnd(), rnd(), rnd()}, th[a] = {rnd(), rnd(), rnd()};
+  // Supports as in the dynamics: mass-weighted projections onto the constrained fields (the
+  // rotation rows act on director changes n x theta: angular vectors perpendicular to n).
+  auto constrain = [&]() {
+    for (std::size_t a = 0; a < n; ++a) th[a] = th[a] - dot(th[a], P.normal[a]) * P.normal[a];
+    s.constraints.field.project(u, false, nullptr);
+    s.constraints.rotation_field.project(th, false, nullptr);
+  };
+  constrain();
   shell::Forces f;
   double lambda = 0;
   for (int it = 0; it < 80; ++it) {
@@ -245,9 +255,10 @@ StableStep stable_step(const Setup& s) {
     for (std::size_t a = 0; a < n; ++a) {
       const Vec3 mom = cross(P.normal[a], f.g[a]);
       kk += dot(u[a], f.f[a]) + dot(th[a], mom);
-      u[a] = (1.0 / s.mass[a]) * boundary::mat_vec(s.constraints.free_t[a], f.f[a]);
-      th[a] = (1.0 / s.inertia[a]) * boundary::mat_vec(s.constraints.free_r[a], mom);
+      u[a] = (1.0 / s.mass[a]) * f.f[a];
+      th[a] = (1.0 / s.inertia[a]) * mom;
     }
+    constrain();
     lambda = mm > 0 ? kk / mm : 0;  // Rayleigh quotient, a lower bound converging to lambda_max
     double scale = 0;
     for (std::size_t a = 0; a < n; ++a) scale = std::max({scale, norm(u[a]), norm(th[a]) * hmin});

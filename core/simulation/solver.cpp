@@ -19,6 +19,7 @@ Solver::Solver(Setup& setup) : s_(setup), linear_(!setup.input.analysis.nonlinea
   fext_.assign(n_, z), fext_prev_.assign(n_, z), reaction_.assign(n_, z), reaction_prev_.assign(n_, z);
   dir_ = linear_ ? std::vector<Vec3>(n_, z) : s_.disc.model.particles.normal;
   s_.constraints.field.project(v_, true, nullptr);
+  s_.constraints.rotation_field.project(omega_, true, nullptr);
   work_support_ = kinetic_energy();  // an impulsively started support puts this energy in at t = 0
   compute_accelerations();
 }
@@ -69,12 +70,22 @@ void Solver::compute_accelerations() {
     acc_[a] = (1.0 / s_.mass[a]) * (fext_[a] - forces_.f[a]);
     const Vec3 d = linear_ ? P.normal[a] : dir_[a];
     Vec3 m = -1.0 * cross(d, forces_.g[a]);  // internal moment, perpendicular to d
-    m = s_.constraints.free_rotation(static_cast<int>(a), d, m);
+    m = boundary::Constraints::free_rotation(d, m);
     alpha_[a] = (1.0 / s_.inertia[a]) * m;
   }
-  // Supports on the translation field; the multipliers are the reactions.
+  // Supports on the translation field; the multipliers are the reactions. Rotation supports on
+  // the interpolated director, whose coefficients follow the current directors.
   s_.constraints.field.project(acc_, false, &lambda_);
   s_.constraints.field.forces(lambda_, reaction_);
+  auto& rc = s_.constraints.rotation_field;
+  if (linear_ || rc.empty()) {
+    rc.project(alpha_, false, nullptr);
+  } else {
+    rc.update_rotations(dir_);
+    rc.rotation_drift(omega_, dir_, rot_target_);
+    for (double& t : rot_target_) t = -t;
+    rc.project_to(alpha_, rot_target_, nullptr);
+  }
 }
 
 void Solver::step(double dt) {
@@ -104,8 +115,9 @@ void Solver::step(double dt) {
     v_[a] = v_[a] + (0.5 * dt) * acc_[a];
     const Vec3 d = linear_ ? P.normal[a] : dir_[a];
     Vec3 w = omega_[a] + (0.5 * dt) * alpha_[a];
-    omega_[a] = s_.constraints.free_rotation(static_cast<int>(a), d, w);
+    omega_[a] = boundary::Constraints::free_rotation(d, w);
   }
+  s_.constraints.rotation_field.project(omega_, true, nullptr);
 }
 
 void Solver::smooth_velocities(double zeta) {
@@ -127,9 +139,10 @@ void Solver::smooth_velocities(double zeta) {
   for (std::size_t a = 0; a < n_; ++a) {
     v_[a] = vs[a];
     const Vec3 d = linear_ ? P.normal[a] : dir_[a];
-    omega_[a] = s_.constraints.free_rotation(static_cast<int>(a), d, ws[a]);
+    omega_[a] = boundary::Constraints::free_rotation(d, ws[a]);
   }
   s_.constraints.field.project(v_, true, nullptr);
+  s_.constraints.rotation_field.project(omega_, true, nullptr);
   dissipated_ += k0 - kinetic_energy();
 }
 
@@ -142,6 +155,7 @@ void Solver::damp_velocities(double factor) {
     omega_[a] = factor * omega_[a];
   }
   s_.constraints.field.project(v_, true, nullptr);
+  s_.constraints.rotation_field.project(omega_, true, nullptr);
   dissipated_ += k0 - kinetic_energy();
 }
 
@@ -208,6 +222,11 @@ Vec3 Solver::field_rotation(int a) const {
   for (int k = s_.smoothing.offset[a]; k < s_.smoothing.offset[a + 1]; ++k)
     r = r + s_.field_N[k] * rotation(s_.smoothing.index[k]);
   return r;
+}
+
+Vec3 Solver::director(int a) const {
+  const Vec3& n = s_.disc.model.particles.normal[a];
+  return linear_ ? normalized(n + cross(theta_[a], n)) : dir_[a];
 }
 
 Vec3 Solver::rotation(int a) const { return linear_ ? theta_[a] : shell::rotation_vector(R_[a]); }

@@ -97,6 +97,8 @@ class Solver {
   Vec3 field_displacement(int a) const;                    // MLS field at the particle
   Vec3 field_rotation(int a) const;
   Vec3 rotation(int a) const;
+  // Current unit director of particle a (reference normal turned by its rotation).
+  Vec3 director(int a) const;
   Vec3 reaction_on(const std::string& edge) const;  // N, sum over the edge's particles
   bool finite_state() const;
   const Setup& setup() const { return s_; }
@@ -118,6 +120,7 @@ class Solver {
   std::vector<Vec3> theta_;             // linear: rotation vector
   std::vector<boundary::Mat3> R_;       // nonlinear: rotation of the normal
   std::vector<Vec3> dir_;               // current director (nonlinear) or increment (linear)
+  std::vector<double> rot_target_;      // acceleration-level target of the rotation supports
   std::vector<Vec3> x_, du_;            // scratch: kernel positions, step increment
   std::vector<Vec3> smooth_v_, smooth_w_;  // scratch: smoothed velocities
   std::vector<Vec3> fext_, fext_prev_, reaction_, reaction_prev_;

@@ -131,25 +131,26 @@ void TestSymmetry::cap_dynamic_symmetric() {
 
 void TestSymmetry::quarter_matches_full() {
   const double q = 1e5;  // w/d ~ 1e-3: linear regime
-  Case full = testing::clamped_plate(Portion::Full, 13, 1.0, 0.05, q);
-  Case quarter = testing::clamped_plate(Portion::Quarter, 7, 1.0, 0.05, q);
+  // 17 x 17 full = 9 x 9 quarter: discretisation error 0.4 % (7 x 7 quarter: 1.3 %, 13 x 13:
+  // 0.04 %, monotone from the stiff side), so the 1 % checks below test the symmetry supports.
+  Case full = testing::clamped_plate(Portion::Full, 17, 1.0, 0.05, q);
+  Case quarter = testing::clamped_plate(Portion::Quarter, 9, 1.0, 0.05, q);
   full.analysis.nonlinear = quarter.analysis.nonlinear = false;
   const RunResult rf = run_case(full), rq = run_case(quarter);
   QVERIFY2(rf.status == RunStatus::Converged, qPrintable(QString::fromStdString(rf.message)));
   QVERIFY2(rq.status == RunStatus::Converged, qPrintable(QString::fromStdString(rq.message)));
   // Same particle at the centre: the quarter's (0, 0) corner, the full model's middle node.
-  const double wf = rf.frames.back().displacement[(13 * 13) / 2][2];
+  const double wf = rf.frames.back().displacement[(17 * 17) / 2][2];
   const double wq = rq.frames.back().displacement[0][2];
   const double wm = mindlin_centre(full, q);
   QVERIFY2(std::abs(wq - wf) < 0.01 * std::abs(wf), qPrintable(QString("quarter %1, full %2").arg(wq).arg(wf)));
   QVERIFY2(std::abs(wf - wm) < 0.01 * std::abs(wm), qPrintable(QString("full %1, Mindlin %2").arg(wf).arg(wm)));
   QVERIFY2(std::abs(wq - wm) < 0.01 * std::abs(wm), qPrintable(QString("quarter %1, Mindlin %2").arg(wq).arg(wm)));
   // The quarter model's symmetry edges: no displacement normal to the plane (the supports act
-  // on the MLS field, which the frames report). The field rotation about the edge is not zero
-  // there (rotations are constrained at the particles only): pending_field_rotation_supports.cpp.
+  // on the MLS field, which the frames report; the field rotations: test_field_supports.cpp).
   const auto& uq = rq.frames.back().displacement;
   Setup s = prepare(quarter), sf = prepare(full);
-  QVERIFY(norm(s.disc.model.particles.position[0]) == 0 && norm(sf.disc.model.particles.position[(13 * 13) / 2]) < 1e-15);
+  QVERIFY(norm(s.disc.model.particles.position[0]) == 0 && norm(sf.disc.model.particles.position[(17 * 17) / 2]) < 1e-15);
   const double scale = max_abs_u(uq);
   for (int a : s.disc.model.edges.at("x_min")) QVERIFY(std::abs(uq[a][0]) < 1e-12 * scale);
   for (int a : s.disc.model.edges.at("y_min")) QVERIFY(std::abs(uq[a][1]) < 1e-12 * scale);

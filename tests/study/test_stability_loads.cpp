@@ -13,7 +13,10 @@
 //  - Jitter of 30 % of the spacing (plate d/a = 0.1, 9 x 9): converges, within 10 % of the
 //    Mindlin value (measured 6.4 %, regular set 0.5 %). Refining does NOT reduce it (17 x 17:
 //    11 %): reported in CORE_BUGS.md, tests/study/pending_jitter_convergence.cpp.
-//  - Very coarse 5 x 5 particles: still within the case's 1 % of Mindlin (measured 0.75 %).
+//  - Very coarse 5 x 5 particles (spacing a/8 on the quarter, d/a = 0.1): within 5 % of
+//    Mindlin. Measured 2.8 %, 9 x 9: 0.12 %, the shipped a/50: 0.04 % (from the stiff side).
+//    (The 0.75 % measured before the rotation supports acted on the MLS field was the error of
+//    a softening rotation leak at the clamped edges cancelling the coarse model's stiffness.)
 #include <QtTest>
 
 #include "stability_support.hpp"
@@ -94,7 +97,7 @@ class TestStabilityLoads : public QObject {
 
   void very_coarse_five_by_five() {
     const double e = plate_error({"discretisation.spacing=0.125"});
-    QVERIFY2(e < 0.01, qPrintable(QString::number(e)));
+    QVERIFY2(e < 0.05, qPrintable(QString::number(e)));
   }
 };
 
