@@ -41,34 +41,70 @@ inline Measures linear_measures(const Vec3& u1, const Vec3& u2, const Vec3& c, c
 }  // namespace
 
 Kernel::Kernel(Tables tables, std::size_t particles) : t_(std::move(tables)), np_(particles) {
-  const std::size_t slots = t_.nb.index.size();
-  slot_.resize(slots);
+  const NeighbourList& sop = t_.slots_of_particle;
+  const std::size_t pairs = sop.index.size();
+  // Stress point of each pair (slot) in the stress-point-major order of t_.nb.
+  std::vector<int> sp_of_slot(pairs);
+  for (std::size_t s = 0; s + 1 < t_.nb.offset.size(); ++s)
+    for (int k = t_.nb.offset[s]; k < t_.nb.offset[s + 1]; ++k) sp_of_slot[k] = static_cast<int>(s);
+  gather_.sp.resize(pairs), gather_.nw.resize(pairs), gather_.n1w.resize(pairs), gather_.n2w.resize(pairs);
+  gather_.n.resize(pairs);
+  for (std::size_t j = 0; j < pairs; ++j) {
+    const int k = sop.index[j], s = sp_of_slot[k];
+    const double w = t_.weight[s];
+    gather_.sp[j] = s;
+    gather_.nw[j] = t_.N[k] * w, gather_.n1w[j] = t_.N1[k] * w, gather_.n2w[j] = t_.N2[k] * w;
+    gather_.n[j] = t_.N[k];
+  }
+  sv_.resize(t_.weight.size());
   sp_energy_.resize(t_.weight.size());
 }
 
-void Kernel::compute(Kinematics kin, const std::vector<Vec3>& x, const std::vector<Vec3>& d,
-                     double pressure_follower, double pressure_fixed, Forces& out,
-                     Resultants* res) {
+namespace {
+template <class T>
+std::size_t bytes_of(const std::vector<T>& v) { return v.capacity() * sizeof(T); }
+std::size_t bytes_of(const NeighbourList& l) { return bytes_of(l.offset) + bytes_of(l.index); }
+}  // namespace
+
+std::size_t Kernel::memory_bytes() const {
+  return bytes_of(t_.nb) + bytes_of(t_.N) + bytes_of(t_.N1) + bytes_of(t_.N2) + bytes_of(t_.A1) + bytes_of(t_.A2) +
+         bytes_of(t_.D) + bytes_of(t_.D1) + bytes_of(t_.D2) + bytes_of(t_.weight) + bytes_of(t_.Cm) +
+         bytes_of(t_.Cb) + bytes_of(t_.Cs) + bytes_of(t_.nu) + bytes_of(t_.slots_of_particle) +
+         bytes_of(gather_.sp) + bytes_of(gather_.nw) + bytes_of(gather_.n1w) + bytes_of(gather_.n2w) +
+         bytes_of(gather_.n) + bytes_of(sv_) + bytes_of(sp_energy_);
+}
+
+// Read once per call: the stress-point pass reads index, N, N_,1, N_,2 per pair, the reference
+// vectors and constants per stress point, and writes the stress vectors and the energy; the
+// particle pass reads the gather table (index and three factors; N too under pressure) and the
+// stress vectors again (counted once more, as if they were not in cache).
+std::size_t Kernel::streamed_bytes() const {
+  const std::size_t pairs = t_.nb.index.size(), ns = t_.weight.size();
+  const std::size_t per_pair = (sizeof(int) + 3 * sizeof(double)) * 2;
+  const std::size_t per_sp = 20 * sizeof(double) + 2 * sizeof(StressVectors) + sizeof(double);
+  return pairs * per_pair + ns * per_sp;
+}
+
+template <bool Linear, bool Pressure>
+void Kernel::stress_point_pass(const std::vector<Vec3>& x, const std::vector<Vec3>& d, double p_follower,
+                               double p_fixed, Resultants* res) {
   const int ns = static_cast<int>(t_.weight.size());
-  if (res) {
-    res->membrane.resize(ns), res->moment.resize(ns), res->shear.resize(ns), res->energy.resize(ns);
-  }
-#pragma omp parallel for schedule(static)
+  const int* idx = t_.nb.index.data();
+  const double *N = t_.N.data(), *N1 = t_.N1.data(), *N2 = t_.N2.data();
+#pragma omp for schedule(static)
   for (int s = 0; s < ns; ++s) {
     const int k0 = t_.nb.offset[s], k1 = t_.nb.offset[s + 1];
     Vec3 a1{0, 0, 0}, a2{0, 0, 0}, b{0, 0, 0}, b1{0, 0, 0}, b2{0, 0, 0};
     for (int k = k0; k < k1; ++k) {
-      const Vec3& xk = x[t_.nb.index[k]];
-      const Vec3& dk = d[t_.nb.index[k]];
-      const double n = t_.N[k], n1 = t_.N1[k], n2 = t_.N2[k];
+      const Vec3& xk = x[idx[k]];
+      const Vec3& dk = d[idx[k]];
+      const double n = N[k], n1 = N1[k], n2 = N2[k];
       for (int i = 0; i < 3; ++i) {
         a1[i] += n1 * xk[i], a2[i] += n2 * xk[i];
         b[i] += n * dk[i], b1[i] += n1 * dk[i], b2[i] += n2 * dk[i];
       }
     }
-    const bool linear = kin == Kinematics::Linear;
-    const Measures e = linear ? linear_measures(a1, a2, b, b1, b2, t_, s)
-                              : nonlinear_measures(a1, a2, b, b1, b2, t_, s);
+    const Measures e = Linear ? linear_measures(a1, a2, b, b1, b2, t_, s) : nonlinear_measures(a1, a2, b, b1, b2, t_, s);
     const double nu = t_.nu[s], cm = t_.Cm[s], cb = t_.Cb[s], cs = t_.Cs[s];
     const double n11 = cm * (e.E11 + nu * e.E22), n22 = cm * (e.E22 + nu * e.E11), n12 = cm * (1 - nu) * e.E12;
     const double m11 = cb * (e.K11 + nu * e.K22), m22 = cb * (e.K22 + nu * e.K11), m12 = cb * (1 - nu) * e.K12;
@@ -82,38 +118,64 @@ void Kernel::compute(Kinematics kin, const std::vector<Vec3>& x, const std::vect
       res->energy[s] = sp_energy_[s];
     }
     // Work-conjugate vectors: in the linear option the forces act through the reference basis.
-    const Vec3& c1 = linear ? t_.A1[s] : a1;
-    const Vec3& c2 = linear ? t_.A2[s] : a2;
-    const Vec3& cd = linear ? t_.D[s] : b;
-    const Vec3& cd1 = linear ? t_.D1[s] : b1;
-    const Vec3& cd2 = linear ? t_.D2[s] : b2;
-    const Vec3 P1 = n11 * c1 + n12 * c2 + m11 * cd1 + m12 * cd2 + q1 * cd;
-    const Vec3 P2 = n12 * c1 + n22 * c2 + m12 * cd1 + m22 * cd2 + q2 * cd;
-    const Vec3 B1 = m11 * c1 + m12 * c2, B2 = m12 * c1 + m22 * c2, C = q1 * c1 + q2 * c2;
-    Vec3 pv{0, 0, 0};
-    if (pressure_follower != 0 || pressure_fixed != 0) {
+    const Vec3& c1 = Linear ? t_.A1[s] : a1;
+    const Vec3& c2 = Linear ? t_.A2[s] : a2;
+    const Vec3& cd = Linear ? t_.D[s] : b;
+    const Vec3& cd1 = Linear ? t_.D1[s] : b1;
+    const Vec3& cd2 = Linear ? t_.D2[s] : b2;
+    StressVectors& v = sv_[s];
+    v.P1 = n11 * c1 + n12 * c2 + m11 * cd1 + m12 * cd2 + q1 * cd;
+    v.P2 = n12 * c1 + n22 * c2 + m12 * cd1 + m22 * cd2 + q2 * cd;
+    v.B1 = m11 * c1 + m12 * c2, v.B2 = m12 * c1 + m22 * c2, v.C = q1 * c1 + q2 * c2;
+    if (Pressure) {
       const Vec3 ref_area = cross(t_.A1[s], t_.A2[s]);
-      pv = linear ? (-(pressure_follower + pressure_fixed) * w) * ref_area
-                  : (-pressure_follower * w) * cross(a1, a2) + (-pressure_fixed * w) * ref_area;
-    }
-    for (int k = k0; k < k1; ++k) {
-      const double n = t_.N[k], n1 = t_.N1[k] * w, n2 = t_.N2[k] * w;
-      SlotForce& out_k = slot_[k];
-      out_k.f = n1 * P1 + n2 * P2;
-      out_k.g = n1 * B1 + n2 * B2 + (n * w) * C;
-      out_k.p = n * pv;
+      v.pv = Linear ? (-(p_follower + p_fixed) * w) * ref_area
+                    : (-p_follower * w) * cross(a1, a2) + (-p_fixed * w) * ref_area;
     }
   }
-  out.f.resize(np_), out.g.resize(np_), out.pressure.resize(np_);
+}
+
+// Per particle, in increasing pair order: the same sums, in the same order, for any number
+// of threads (no scatter, no atomics).
+template <bool Pressure>
+void Kernel::particle_pass(Forces& out) const {
   const int np = static_cast<int>(np_);
-#pragma omp parallel for schedule(static)
+  const int* off = t_.slots_of_particle.offset.data();
+  const int* sp = gather_.sp.data();
+  const double *nw = gather_.nw.data(), *n1w = gather_.n1w.data(), *n2w = gather_.n2w.data(), *n = gather_.n.data();
+  const StressVectors* sv = sv_.data();
+#pragma omp for schedule(static)
   for (int a = 0; a < np; ++a) {
     Vec3 f{0, 0, 0}, g{0, 0, 0}, p{0, 0, 0};
-    for (int j = t_.slots_of_particle.offset[a]; j < t_.slots_of_particle.offset[a + 1]; ++j) {
-      const SlotForce& c = slot_[t_.slots_of_particle.index[j]];
-      f = f + c.f, g = g + c.g, p = p + c.p;
+    for (int j = off[a]; j < off[a + 1]; ++j) {
+      const StressVectors& v = sv[sp[j]];
+      const double c1 = n1w[j], c2 = n2w[j];
+      f = f + (c1 * v.P1 + c2 * v.P2);
+      g = g + (c1 * v.B1 + c2 * v.B2 + nw[j] * v.C);
+      if (Pressure) p = p + n[j] * v.pv;
     }
     out.f[a] = f, out.g[a] = g, out.pressure[a] = p;
+  }
+}
+
+void Kernel::compute(Kinematics kin, const std::vector<Vec3>& x, const std::vector<Vec3>& d,
+                     double pressure_follower, double pressure_fixed, Forces& out, Resultants* res) {
+  const std::size_t ns = t_.weight.size();
+  if (res) {
+    res->membrane.resize(ns), res->moment.resize(ns), res->shear.resize(ns), res->energy.resize(ns);
+  }
+  out.f.resize(np_), out.g.resize(np_), out.pressure.resize(np_);
+  const bool linear = kin == Kinematics::Linear;
+  const bool pressure = pressure_follower != 0 || pressure_fixed != 0;
+  const double pf = pressure_follower, px = pressure_fixed;
+  // One team for both passes: the implicit barrier of the first loop is the only wait.
+#pragma omp parallel
+  {
+    if (linear)
+      pressure ? stress_point_pass<true, true>(x, d, pf, px, res) : stress_point_pass<true, false>(x, d, pf, px, res);
+    else
+      pressure ? stress_point_pass<false, true>(x, d, pf, px, res) : stress_point_pass<false, false>(x, d, pf, px, res);
+    pressure ? particle_pass<true>(out) : particle_pass<false>(out);
   }
   out.strain_energy = std::accumulate(sp_energy_.begin(), sp_energy_.end(), 0.0);
 }

@@ -58,14 +58,34 @@ class Kernel {
                Resultants* res = nullptr);
   const Tables& tables() const { return t_; }
   std::size_t particles() const { return np_; }
+  // Bytes of the kernel's own arrays (tables and scratch), and of the data one compute() call
+  // reads and writes at least once (tables, reference data, per-step scratch; without x, d, out).
+  std::size_t memory_bytes() const;
+  std::size_t streamed_bytes() const;
 
  private:
+  // Per stress point, what the particles' forces are made of (eq. 32-33): f_a gets
+  // w N_a,1 P1 + w N_a,2 P2, g_a gets w N_a,1 B1 + w N_a,2 B2 + w N_a C, the pressure N_a pv.
+  struct StressVectors {
+    Vec3 P1, P2, B1, B2, C, pv;
+  };
+  // The pairs in particle-major order (the order of t_.slots_of_particle), structure of
+  // arrays, with the shape-function factors of the gather precomputed.
+  struct Gather {
+    std::vector<int> sp;             // stress point of each pair
+    std::vector<double> nw, n1w, n2w;  // w N, w N_,1, w N_,2 (bitwise the products formed before)
+    std::vector<double> n;           // N (pressure)
+  };
+  template <bool Linear, bool Pressure>
+  void stress_point_pass(const std::vector<Vec3>& x, const std::vector<Vec3>& d, double p_follower,
+                         double p_fixed, Resultants* res);
+  template <bool Pressure>
+  void particle_pass(Forces& out) const;
+
   Tables t_;
   std::size_t np_;
-  struct SlotForce {
-    Vec3 f, g, p;  // contributions of one stress point to one particle (one cache line + 8 B)
-  };
-  std::vector<SlotForce> slot_;
+  Gather gather_;
+  std::vector<StressVectors> sv_;  // per stress point, rewritten every call
   std::vector<double> sp_energy_;
 };
 

@@ -1,5 +1,8 @@
-# Solver-level tests owned with the solver: neighbour rebuild and the implicit static path.
+# Solver-level tests owned with the solver: neighbour rebuild, the implicit static path, thread
+# independence of the force loop, and the kernel against the one it replaced.
 foreach(t rebuild implicit threads)
   shellsph_add_qtest(NAME solver_${t} SOURCES test_${t}.cpp LIBS shellsph_core
                      TIMEOUT 300 LABELS core ENV OMP_NUM_THREADS=1)
 endforeach()
+shellsph_add_qtest(NAME solver_kernel_reference SOURCES test_kernel_reference.cpp reference_kernel.cpp
+                   LIBS shellsph_core TIMEOUT 300 LABELS core ENV OMP_NUM_THREADS=1)
