@@ -66,8 +66,13 @@ class Kernel {
  private:
   // Per stress point, what the particles' forces are made of (eq. 32-33): f_a gets
   // w N_a,1 P1 + w N_a,2 P2, g_a gets w N_a,1 B1 + w N_a,2 B2 + w N_a C, the pressure N_a pv.
+  // Vectors padded to four doubles (the fourth stays 0), so that each vector operation is one
+  // 256-bit or two 128-bit instructions.
+  struct alignas(32) V4 {
+    double v[4];
+  };
   struct StressVectors {
-    Vec3 P1, P2, B1, B2, C, pv;
+    V4 P1, P2, B1, B2, C, pv;
   };
   // The pairs in particle-major order (the order of t_.slots_of_particle), structure of
   // arrays, with the shape-function factors of the gather precomputed.
@@ -77,15 +82,20 @@ class Kernel {
     std::vector<double> n;           // N (pressure)
   };
   template <bool Linear, bool Pressure>
-  void stress_point_pass(const std::vector<Vec3>& x, const std::vector<Vec3>& d, double p_follower,
-                         double p_fixed, Resultants* res);
+  void stress_point_pass(double p_follower, double p_fixed, Resultants* res);
+  template <bool Linear, bool Pressure>
+  void stress_vectors(int s, const Vec3& a1, const Vec3& a2, const Vec3& b, const Vec3& b1, const Vec3& b2,
+                      double p_follower, double p_fixed, Resultants* res);
   template <bool Pressure>
   void particle_pass(Forces& out) const;
+  static void set(V4& to, const Vec3& from) { to.v[0] = from[0], to.v[1] = from[1], to.v[2] = from[2]; }
+  static Vec3 vec3(const V4& a) { return {a.v[0], a.v[1], a.v[2]}; }
 
   Tables t_;
   std::size_t np_;
   Gather gather_;
   std::vector<StressVectors> sv_;  // per stress point, rewritten every call
+  std::vector<V4> xd_;             // x_a, d_a interleaved and padded, copied in every call
   std::vector<double> sp_energy_;
 };
 
