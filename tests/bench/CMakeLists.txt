@@ -25,9 +25,10 @@ function(shellsph_add_benchmark)
 endfunction()
 
 file(GLOB BENCH_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/bench_*.cpp)
+set(bench_step_SMOKE --benchmark_filter=/26 --benchmark_min_time=0.01)  # smallest model only
 foreach(source IN LISTS BENCH_SOURCES)
   get_filename_component(name ${source} NAME_WE)
-  shellsph_add_benchmark(NAME ${name} SOURCES ${source} LIBS shellsph_core)
+  shellsph_add_benchmark(NAME ${name} SOURCES ${source} LIBS shellsph_core SMOKE_ARGS ${${name}_SMOKE})
 endforeach()
 
 file(GLOB BENCH_LISTS CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*/CMakeLists.txt)
