@@ -8,6 +8,7 @@
 // kernel does its real work; the setup (neighbours, MLS tables) is outside the timing.
 // CPU time is the process's (all threads).
 #include <benchmark/benchmark.h>
+#include <omp.h>
 #include <sys/resource.h>
 
 #include <atomic>
@@ -121,5 +122,26 @@ BENCHMARK(Stream)
     ->Unit(benchmark::kMillisecond)
     ->UseRealTime()
     ->MeasureProcessCPUTime();
+
+// Parallelism yardstick: a fixed amount of register-only arithmetic split statically over the
+// OpenMP team (no memory traffic, one fork/join per iteration). Wall time of 1 thread / wall time
+// of 2 threads is the speed-up the machine gives at that moment (2 on an idle 2-core machine);
+// the step's own two-thread speed-up is only meaningful beside it.
+void Cores(benchmark::State& state) {
+  const long work = 20000000;
+  for (auto _ : state) {
+    double sum = 0;
+#pragma omp parallel reduction(+ : sum)
+    {
+      double x = omp_get_thread_num();
+#pragma omp for schedule(static)
+      for (long i = 0; i < work; ++i) x = x * 0.9999999 + 1e-9;
+      sum += x;
+    }
+    benchmark::DoNotOptimize(sum);
+  }
+  state.counters["threads"] = omp_get_max_threads();
+}
+BENCHMARK(Cores)->Unit(benchmark::kMillisecond)->UseRealTime()->MeasureProcessCPUTime();
 
 }  // namespace
