@@ -13,6 +13,10 @@
 namespace shellsph {
 namespace {
 
+bool is_implicit(const Case& c) {
+  return c.analysis.type == AnalysisType::Static && c.analysis.static_method == StaticMethod::Implicit;
+}
+
 using Clock = std::chrono::steady_clock;
 double seconds_since(Clock::time_point t0) {
   return std::chrono::duration<double>(Clock::now() - t0).count();
@@ -42,21 +46,16 @@ class Driver {
     r_.probes = setup_.probes;
     r_.stats.particles = setup_.disc.model.particles.size();
     r_.stats.stress_points = setup_.disc.model.stress_points.size();
-    const StableStep st = stable_step(setup_);
-    r_.stats.dt_stable = st.dt_stable;
-    r_.stats.dt_limited_by = st.limited_by;
+    const bool explicit_steps = !is_implicit(c);
     r_.stats.rotary_inertia_scale = setup_.rotary_scale;
-    dt_ = c.analysis.dt_override > 0 ? c.analysis.dt_override : c.analysis.dt_safety * st.dt_stable;
     const shell::Tables& T = setup_.kernel->tables();
     log("model: " + std::to_string(r_.stats.particles) + " particles, " + std::to_string(r_.stats.stress_points) +
         " stress points, MLS order " + std::to_string(c.discretisation.mls_order) + ", support " +
         fmt(setup_.support_factor) + " x spacing (" + fmt(setup_.disc.model.spacing) + " m), " +
         std::to_string(T.nb.index.size()) + " stress-point neighbours, moment-matrix condition " +
         fmt(T.min_condition, 3) + " .. " + fmt(T.max_condition, 3));
-    log("time step " + fmt(dt_) + " s; stable limit " + fmt(st.dt_stable) + " s (estimates: membrane " +
-        fmt(st.dt_membrane) + ", shear " + fmt(st.dt_shear) + ", rotation " + fmt(st.dt_rotation) +
-        "; the smallest is " + st.limited_by + ")");
-    if (setup_.rotary_scale != 1.0)
+    if (explicit_steps) set_time_step(c);
+    if (explicit_steps && setup_.rotary_scale != 1.0)
       log("rotary inertia scaled by " + fmt(setup_.rotary_scale) +
           " (thin shell: keeps the step membrane-governed; static results are unaffected)");
     const double d_over_h = c.geometry.thickness / setup_.disc.model.spacing;
@@ -64,14 +63,25 @@ class Driver {
       log("warning: thin shell, thickness / spacing = " + fmt(d_over_h, 3) + " with MLS order " +
           std::to_string(c.discretisation.mls_order) + ": transverse shear locking is likely (measured: the clamped "
           "plate at d/a = 0.001 is 59 % too stiff at order 2, within 1 % at order 3); use mls_order 3 or refine");
-    if (c.analysis.dt_override > 0 && dt_ > st.dt_stable)
-      log("warning: the prescribed time step exceeds the computed stable limit by a factor " + fmt(dt_ / st.dt_stable));
     for (const auto& p : setup_.probes) {
       r_.histories.push_back({p.name, {}, {}, {}});
     }
     for (const auto& e : c.outputs.reactions) r_.reactions.push_back({e, {}, {}});
     r_.stats.setup_s = seconds_since(t0_);
     r_.stats.dt = dt_;
+  }
+
+  // Explicit runs only: the critical step of the discrete system (power iteration).
+  void set_time_step(const Case& c) {
+    const StableStep st = stable_step(setup_);
+    r_.stats.dt_stable = st.dt_stable;
+    r_.stats.dt_limited_by = st.limited_by;
+    dt_ = c.analysis.dt_override > 0 ? c.analysis.dt_override : c.analysis.dt_safety * st.dt_stable;
+    log("time step " + fmt(dt_) + " s; stable limit " + fmt(st.dt_stable) + " s (estimates: membrane " +
+        fmt(st.dt_membrane) + ", shear " + fmt(st.dt_shear) + ", rotation " + fmt(st.dt_rotation) +
+        "; the smallest is " + st.limited_by + ")");
+    if (c.analysis.dt_override > 0 && dt_ > st.dt_stable)
+      log("warning: the prescribed time step exceeds the computed stable limit by a factor " + fmt(dt_ / st.dt_stable));
   }
 
   RunResult run() {
@@ -349,7 +359,8 @@ std::vector<std::string> stage_list(const Case& c) {
   s.push_back("neighbour_search(reference)");
   s.push_back("mls_tables(order " + std::to_string(c.discretisation.mls_order) + ")");
   s.push_back("supports");
-  s.push_back("stable_time_step");
+  const bool implicit = is_implicit(c);
+  if (!implicit) s.push_back("stable_time_step");
   s.push_back(c.analysis.nonlinear ? "internal_forces(total_lagrangian)" : "internal_forces(linear)");
   if (!flat) s.push_back("initial_curvature");
   for (const LoadSpec& l : c.loads) {
@@ -360,7 +371,8 @@ std::vector<std::string> stage_list(const Case& c) {
   bool driven = false;
   for (const SupportSpec& sp : c.supports) driven |= sp.type == SupportType::PrescribedVelocity;
   if (driven) s.push_back("prescribed_velocity");
-  s.push_back("newmark_explicit");
+  if (!implicit) s.push_back("newmark_explicit");
+  if (implicit) s.push_back(c.analysis.nonlinear ? "newton_tangent(coloured_differences)" : "newton_tangent(exact_linear)");
   if (c.analysis.nonlinear) s.push_back("rodrigues_rotation_update");
   if (c.analysis.rebuild != RebuildTrigger::None) s.push_back("neighbour_rebuild");
   if (c.analysis.type == AnalysisType::Static) {

@@ -46,6 +46,7 @@ class TestStages : public QObject {
   void static_plate_minimal();
   void dynamic_with_probes();
   void stages_follow_the_case();
+  void implicit_static_takes_no_time_step();
   void run_reports_its_stages();
 };
 
@@ -78,6 +79,24 @@ void TestStages::dynamic_with_probes() {
   c.outputs.history = true;
   c.outputs.probes.clear();
   QVERIFY(!has(stage_list(c), "probe_history"));
+}
+
+void TestStages::implicit_static_takes_no_time_step() {
+  // Newton on the tangent stiffness: no stable step (a power iteration of 80 force evaluations)
+  // and no explicit time integration; the tangent it uses is named instead.
+  Case c = static_plate();
+  c.analysis.static_method = StaticMethod::Implicit;
+  auto s = stage_list(c);
+  QVERIFY2(!has(s, "stable_time_step") && !has(s, "newmark_explicit"), qPrintable(joined(s)));
+  QVERIFY2(has(s, "newton_tangent(coloured_differences)") && has(s, "quasi_static:implicit"), qPrintable(joined(s)));
+  c.analysis.nonlinear = false;
+  s = stage_list(c);
+  QVERIFY2(has(s, "newton_tangent(exact_linear)") && !has(s, "rodrigues_rotation_update"), qPrintable(joined(s)));
+  c.analysis.nonlinear = true;
+  const RunResult r = run_case(c);
+  QVERIFY2(r.status == RunStatus::Converged, r.message.c_str());
+  QCOMPARE(r.stats.dt, 0.0);
+  QCOMPARE(r.stats.steps, 0L);
 }
 
 void TestStages::stages_follow_the_case() {
