@@ -39,6 +39,7 @@ void visit(V& v, DiscretisationSpec& d) {
   v("stress_points", d.stress_points);
   v("jitter", d.jitter);
   v("jitter_seed", d.jitter_seed);
+  v("shear_stabilization", d.shear_stabilization);
 }
 
 template <class V>

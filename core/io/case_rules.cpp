@@ -120,6 +120,9 @@ void validate_discretisation(const DiscretisationSpec& d, const GeometrySpec& g)
       p + "support_factor",
       num(d.support_factor) + " is not allowed; must be 0 (default for the order) or in [1, 8]");
   range(d.jitter, p + "jitter", 0, true, 0.45, true, "(fraction of spacing)");
+  require(d.shear_stabilization == -1.0 || (d.shear_stabilization >= 0 && d.shear_stabilization <= 1),
+          p + "shear_stabilization",
+          num(d.shear_stabilization) + " is not allowed; must be -1 (automatic) or in [0, 1]");
   const double estimate = (d.count_u > 0 && d.count_v > 0)
                               ? double(d.count_u) * d.count_v
                               : surface_area(g) / (d.spacing * d.spacing);

@@ -59,6 +59,12 @@ struct DiscretisationSpec {
   StressPointLayout stress_points = StressPointLayout::Gauss2x2;
   double jitter = 0.0;   // random in-surface perturbation of interior particles, fraction of spacing
   unsigned jitter_seed = 1;
+  // Transverse shear stiffness k G d scaled by d^2 / (d^2 + alpha h^2), h the local spacing
+  // (the stabilisation of Lyly, Stenberg & Vihinen against shear locking): thin shells
+  // converge at practical spacings; the factor tends to 1 under refinement (consistent).
+  // -1 = automatic: alpha = 0.05 when thickness / spacing < 0.1 (where plain Mindlin shear
+  // locks), else 0 (the paper's formulation).
+  double shear_stabilization = -1;  // alpha: -1 (automatic) or [0, 1]; 0 = plain Mindlin shear
 };
 
 enum class SupportType {

@@ -85,7 +85,8 @@ Tables build_tables(const geometry::Discretised& disc, const MaterialSpec& mat, 
     const double h = Q.thickness[q];
     t.Cm[q] = E * h / (1 - nu * nu);
     t.Cb[q] = E * h * h * h / (12 * (1 - nu * nu));
-    t.Cs[q] = mat.shear_factor * G * h;
+    const double hs = disc.stress_h[q];  // shear stabilisation (case.hpp): d^2 / (d^2 + alpha h^2)
+    t.Cs[q] = mat.shear_factor * G * h * (h * h / (h * h + s.shear_stabilization * hs * hs));
   }
   const int np = static_cast<int>(P.size());
   t.slots_of_particle = slots_of_particles(t.nb, P.size());

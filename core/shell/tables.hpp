@@ -17,6 +17,7 @@ double default_support_factor(int mls_order);
 struct TableSettings {
   int mls_order = 2;
   double support_factor = 2.5;
+  double shear_stabilization = 0.0;  // alpha of the shear stiffness factor d^2 / (d^2 + alpha h^2)
 };
 
 // MLS shape functions of the particles around one surface point with frame (t1, t2).

@@ -59,10 +59,16 @@ class Driver {
       log("rotary inertia scaled by " + fmt(setup_.rotary_scale) +
           " (thin shell: keeps the step membrane-governed; static results are unaffected)");
     const double d_over_h = c.geometry.thickness / setup_.disc.model.spacing;
-    if (c.discretisation.mls_order <= 2 && d_over_h < 0.1)
-      log("warning: thin shell, thickness / spacing = " + fmt(d_over_h, 3) + " with MLS order " +
-          std::to_string(c.discretisation.mls_order) + ": transverse shear locking is likely (measured: the clamped "
-          "plate at d/a = 0.001 is 59 % too stiff at order 2, within 1 % at order 3); use mls_order 3 or refine");
+    if (setup_.shear_alpha > 0)
+      log("shear stabilisation: alpha " + fmt(setup_.shear_alpha) +
+          (c.discretisation.shear_stabilization < 0 ? " (automatic: thickness / spacing " + fmt(d_over_h, 3) + " < " +
+                                                         fmt(kThinShell) + ")"
+                                                   : std::string()));
+    else if (d_over_h < kThinShell)
+      log("warning: thin shell, thickness / spacing = " + fmt(d_over_h, 3) + " with no shear stabilisation (MLS order " +
+          std::to_string(c.discretisation.mls_order) + "): transverse shear locking is likely (measured: the clamped "
+          "plate at d/a = 0.0001, 9 x 9, 99 % too stiff at order 2, 64 % at order 3); set "
+          "discretisation.shear_stabilization to -1 (automatic) or refine");
     for (const auto& p : setup_.probes) {
       r_.histories.push_back({p.name, {}, {}, {}});
     }

@@ -33,6 +33,9 @@ void validate_numerics(const Case& c) {
           "must be 1, 2, 3 or 4, got " + std::to_string(d.mls_order));
   require(d.support_factor == 0 || (d.support_factor >= 1.0 && d.support_factor <= 8.0),
           "discretisation.support_factor", "must be 0 (default) or in [1, 8], got " + str(d.support_factor));
+  require(d.shear_stabilization == -1 || (d.shear_stabilization >= 0 && d.shear_stabilization <= 1),
+          "discretisation.shear_stabilization",
+          "must be -1 (automatic) or in [0, 1] (0 = none), got " + str(d.shear_stabilization));
   require(d.count_u >= 0 && d.count_v >= 0, "discretisation.count_u",
           "particle counts must be >= 0 (0 = from the spacing)");
   const auto& a = c.analysis;
@@ -189,7 +192,9 @@ Setup prepare(const Case& c) {
   s.disc = geometry::discretise(c.geometry, c.discretisation);
   s.support_factor = c.discretisation.support_factor > 0 ? c.discretisation.support_factor
                                                          : shell::default_support_factor(c.discretisation.mls_order);
-  shell::TableSettings ts{c.discretisation.mls_order, s.support_factor};
+  s.shear_alpha = c.discretisation.shear_stabilization >= 0 ? c.discretisation.shear_stabilization
+                  : (c.geometry.thickness < kThinShell * s.disc.model.spacing ? kAutoShearAlpha : 0.0);
+  shell::TableSettings ts{c.discretisation.mls_order, s.support_factor, s.shear_alpha};
   s.kernel = std::make_unique<shell::Kernel>(shell::build_tables(s.disc, c.material, ts), s.disc.model.particles.size());
   s.constraints = boundary::build_constraints(c.supports, s.disc);
   const ParticleSet& P = s.disc.model.particles;

@@ -25,6 +25,7 @@ struct Setup {
   std::vector<double> mass;      // kg per particle
   std::vector<double> inertia;   // kg m^2 per particle (rotary inertia, scaled)
   double rotary_scale = 1.0;
+  double shear_alpha = 0.0;     // shear stabilisation in use (case.hpp, automatic resolved)
   std::vector<Vec3> gravity_force;  // N per particle (constant)
   std::vector<Vec3> point_force;    // N per particle (constant)
   NeighbourList smoothing;          // particle neighbours (support radius) of each particle
@@ -43,6 +44,12 @@ struct Setup {
 };
 
 // Validates the case and builds the setup. Throws InputError naming the field.
+// Automatic shear stabilisation: alpha kAutoShearAlpha when thickness / spacing < kThinShell.
+// Measured on the clamped plate, 9 x 9 quarter, order 2: d/a = 0.001 and 0.0001 without it
+// -59 % and -99 %, with alpha 0.01 / 0.02 / 0.05 / 0.1: -4.5 / -2.6 / -1.1 / -0.26 %; applied
+// to the Scordelis-Lo roof at 13 x 13 (thickness / spacing 0.17, not thin) it would soften B
+// from +0.68 % to +0.86 / +0.99 / +1.25 / +1.54 %: hence only for thin shells.
+constexpr double kThinShell = 0.1, kAutoShearAlpha = 0.05;
 Setup prepare(const Case& c);
 
 struct StableStep {

@@ -47,7 +47,11 @@ struct Model {
   shell::Kernel& K() { return *setup.kernel; }
 };
 
-Model make(const Case& c) {
+// The kernel's own properties are checked with the plain Mindlin shear stiffness: the shear
+// stabilisation (case.hpp) only scales that constant, and on these coarse thin test shells it
+// would make the director terms too small for the relative finite-difference checks.
+Model make(Case c) {
+  c.discretisation.shear_stabilization = 0;
   Setup s = prepare(c);
   double A = 0;
   for (double w : s.disc.model.stress_points.weight) A += w;

@@ -170,6 +170,8 @@ class TestCaseJson : public QObject {
     row("jitter", "discretisation.jitter=0.5", "discretisation.jitter", "[0, 0.45]");
     row("seed", "discretisation.jitter_seed=-1", "discretisation.jitter_seed",
         "non-negative integer");
+    row("shear alpha", "discretisation.shear_stabilization=2", "discretisation.shear_stabilization",
+        "-1 (automatic) or in [0, 1]");
     row("layout", "discretisation.stress_points=gauss", "discretisation.stress_points",
         "cell_centres, gauss_2x2");
     row("edge", "supports.0.edge=rim", "supports.0.edge", "edges: x_min, x_max, y_min, y_max");

@@ -169,6 +169,10 @@ std::vector<Property> discretisation_props(const Case& c) {
       "discretisation.stress_points", "Stress points", 2,
       [](Case & k) -> auto& { return k.discretisation.stress_points; }));
   p.push_back(number(
+      "discretisation.shear_stabilization", "Shear stabilisation alpha", "",
+      [](Case & k) -> auto& { return k.discretisation.shear_stabilization; },
+      "d^2 / (d^2 + alpha h^2) on the shear stiffness; -1: automatic (thin shells), 0: none"));
+  p.push_back(number(
       "discretisation.jitter", "Jitter (fraction of spacing)", "",
       [](Case & k) -> auto& { return k.discretisation.jitter; }));
   if (c.discretisation.jitter > 0)
