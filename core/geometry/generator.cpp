@@ -1,6 +1,7 @@
 #include "core/geometry/generator.hpp"
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <random>
 #include <sstream>
@@ -43,6 +44,29 @@ void set_frame(const Surface& s, double u, double v, Vec3& n, Vec3& t1, Vec3& t2
   if (norm(tu) < 0.5) tu = tangent_v(s, u, v);  // degenerate u direction
   t1 = normalized(tu - dot(tu, n) * n);
   t2 = cross(n, t1);
+}
+
+// A point of the bilinear parameter cell with corners cp (counter-clockwise from (-1, -1)) at
+// (s, t) in [-1, 1]^2, and its area weight |d(u, v)/d(s, t)| x area density (Gauss weight 1).
+struct CellPoint {
+  Param p;
+  double weight;
+};
+CellPoint cell_point(const Surface& S, const Param (&cp)[4], double s, double t) {
+  const double w[4] = {(1 - s) * (1 - t) / 4, (1 + s) * (1 - t) / 4, (1 + s) * (1 + t) / 4, (1 - s) * (1 + t) / 4};
+  Param p{0, 0};
+  for (int k = 0; k < 4; ++k) p.u += w[k] * cp[k].u, p.v += w[k] * cp[k].v;
+  const double dus = ((1 - t) * (cp[1].u - cp[0].u) + (1 + t) * (cp[2].u - cp[3].u)) / 4;
+  const double dvs = ((1 - t) * (cp[1].v - cp[0].v) + (1 + t) * (cp[2].v - cp[3].v)) / 4;
+  const double dut = ((1 - s) * (cp[3].u - cp[0].u) + (1 + s) * (cp[2].u - cp[1].u)) / 4;
+  const double dvt = ((1 - s) * (cp[3].v - cp[0].v) + (1 + s) * (cp[2].v - cp[1].v)) / 4;
+  return {p, std::abs(dus * dvt - dvs * dut) * area_density(S, p.u, p.v)};
+}
+
+// 2x2 Gauss points of the cell, point k in the quadrant of corner k.
+std::array<CellPoint, 4> gauss_2x2(const Surface& S, const Param (&cp)[4]) {
+  const double g = 1.0 / std::sqrt(3.0);
+  return {cell_point(S, cp, -g, -g), cell_point(S, cp, g, -g), cell_point(S, cp, g, g), cell_point(S, cp, -g, g)};
 }
 
 int count_along(int given, double length, double spacing, bool periodic, const char* path) {
@@ -108,36 +132,26 @@ Discretised discretise(const GeometrySpec& g, const DiscretisationSpec& d) {
     P.surface_coords[a] = S.user_coords(par[a].u, par[a].v);
   }
 
+  // Quadrature and local spacings come from the unjittered cells (see the header): the support
+  // radius then varies smoothly over the surface, and the 2x2 rule sits on square-ish cells.
+  auto grid = [&](int i, int j) { return Param{S.u0 + (((i % nu) + nu) % nu) * du, S.v0 + j * dv}; };
   StressPointSet& Q = m.stress_points;
-  const double gp = 1.0 / std::sqrt(3.0);
   for (int j = 0; j < cells_v; ++j)
     for (int i = 0; i < cells_u; ++i) {
       const int c[4] = {node(i, j), node(i + 1, j), node(i + 1, j + 1), node(i, j + 1)};
-      Param cp[4];
-      for (int k = 0; k < 4; ++k) cp[k] = par[c[k]];
-      if (S.periodic_u && i == cells_u - 1) cp[1].u += S.u1 - S.u0, cp[2].u += S.u1 - S.u0;
-      // Bilinear map of the cell in parameter space; 2x2 Gauss points.
-      auto at = [&](double s, double t) {
-        const double w[4] = {(1 - s) * (1 - t) / 4, (1 + s) * (1 - t) / 4, (1 + s) * (1 + t) / 4,
-                             (1 - s) * (1 + t) / 4};
-        Param p{0, 0};
-        for (int k = 0; k < 4; ++k) p.u += w[k] * cp[k].u, p.v += w[k] * cp[k].v;
-        const double dus = ((1 - t) * (cp[1].u - cp[0].u) + (1 + t) * (cp[2].u - cp[3].u)) / 4;
-        const double dvs = ((1 - t) * (cp[1].v - cp[0].v) + (1 + t) * (cp[2].v - cp[3].v)) / 4;
-        const double dut = ((1 - s) * (cp[3].u - cp[0].u) + (1 + s) * (cp[2].u - cp[1].u)) / 4;
-        const double dvt = ((1 - s) * (cp[3].v - cp[0].v) + (1 + s) * (cp[2].v - cp[1].v)) / 4;
-        return std::make_pair(p, std::abs(dus * dvt - dvs * dut));
-      };
+      const int ci[4][2] = {{i, j}, {i + 1, j}, {i + 1, j + 1}, {i, j + 1}};
+      Param jittered[4], regular[4];
+      for (int k = 0; k < 4; ++k) jittered[k] = par[c[k]], regular[k] = grid(ci[k][0], ci[k][1]);
+      if (S.periodic_u && i == cells_u - 1)
+        for (Param* cp : {jittered, regular}) cp[1].u += S.u1 - S.u0, cp[2].u += S.u1 - S.u0;
+      const std::array<CellPoint, 4> gauss = gauss_2x2(S, regular);
+      const std::array<CellPoint, 4> tributary = gauss_2x2(S, jittered);
       double cell_area = 0.0, h = 0.0;
-      const double sg[4][2] = {{-gp, -gp}, {gp, -gp}, {gp, gp}, {-gp, gp}};
-      std::vector<std::pair<Param, double>> gauss;
       for (int k = 0; k < 4; ++k) {
-        auto [p, jac] = at(sg[k][0], sg[k][1]);
-        const double wa = jac * area_density(S, p.u, p.v);  // Gauss weight 1 per point
-        gauss.push_back({p, wa});
-        cell_area += wa;
-        P.area[c[k]] += wa;  // each quadrant of the cell goes to its corner particle
-        h = std::max(h, norm(P.position[c[(k + 1) % 4]] - P.position[c[k]]));
+        cell_area += gauss[k].weight;
+        P.area[c[k]] += tributary[k].weight;  // each quadrant of the (jittered) cell goes to its corner particle
+        const Param a = grid(ci[k][0], ci[k][1]), b = grid(ci[(k + 1) % 4][0], ci[(k + 1) % 4][1]);
+        h = std::max(h, norm(S.point(b.u, b.v) - S.point(a.u, a.v)));
       }
       for (int k = 0; k < 4; ++k) out.particle_h[c[k]] = std::max(out.particle_h[c[k]], h);
       auto add_point = [&](Param p, double w) {
@@ -149,9 +163,9 @@ Discretised discretise(const GeometrySpec& g, const DiscretisationSpec& d) {
         out.stress_h.push_back(h);
       };
       if (d.stress_points == StressPointLayout::CellCentres) {
-        add_point(at(0, 0).first, cell_area);
+        add_point(cell_point(S, regular, 0, 0).p, cell_area);
       } else {
-        for (auto& [p, w] : gauss) add_point(p, w);
+        for (const CellPoint& q : gauss) add_point(q.p, q.weight);
       }
       // Two triangles per cell, counter-clockwise about the normal.
       for (auto tri : {std::array<int, 3>{c[0], c[1], c[2]}, std::array<int, 3>{c[0], c[2], c[3]}}) {

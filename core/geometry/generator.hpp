@@ -1,6 +1,13 @@
 #pragma once
 // Structured particle sets on the exact mid-surfaces: particles at the nodes of a (u, v) grid,
 // stress points inside the cells (cell centres, or 2x2 Gauss points), named edges, triangles.
+//
+// Jitter moves the interior particles only. The stress points, their weights and the local
+// spacings (particle_h, stress_h, hence every MLS support radius) come from the unjittered grid:
+// a radius taken from the jittered cell jumps from cell to cell, so the MLS field of the stress
+// points is discontinuous across cell sides and the quadrature misses the jumps (the jittered
+// plate came out 4-8 % too flexible, worse when refined). The particle areas (masses) are the
+// quadrants of the jittered cells, so they follow the particles.
 #include <map>
 #include <memory>
 #include <string>
@@ -19,8 +26,8 @@ struct EdgeNode {
 struct Discretised {
   ShellModel model;
   std::unique_ptr<Surface> surface;
-  std::vector<double> particle_h;  // m, local particle spacing around each particle
-  std::vector<double> stress_h;    // m, local spacing of the cell holding each stress point
+  std::vector<double> particle_h;  // m, local grid spacing around each particle (unjittered)
+  std::vector<double> stress_h;    // m, local grid spacing of the cell holding each stress point (unjittered)
   std::map<std::string, std::vector<EdgeNode>> edge_nodes;
   int count_u = 0, count_v = 0;
 };

@@ -10,9 +10,10 @@
 //  - Scordelis-Lo roof under 10 x its weight (spacing 0.7 m), nonlinear: converges; the
 //    linear run gives exactly 10 x the linear B (to the iteration tolerance, 1e-4), the
 //    nonlinear one a stiffer answer (membrane action of the deflected arch).
-//  - Jitter of 30 % of the spacing (plate d/a = 0.1, 9 x 9): converges, within 10 % of the
-//    Mindlin value (measured 6.4 %, regular set 0.5 %). Refining does NOT reduce it (17 x 17:
-//    11 %): reported in CORE_BUGS.md, tests/study/pending_jitter_convergence.cpp.
+//  - Jitter of 30 % of the spacing (plate d/a = 0.1, 9 x 9, kinetic damping): converges,
+//    within 10 % of the Mindlin value (measured 0.05 % since the stress points and support radii
+//    come from the unjittered grid; 6.4 % before). The refinement study with jitter, tighter
+//    bounds and the roof: test_stability_jitter.cpp.
 //  - Very coarse 5 x 5 particles (spacing a/8 on the quarter, d/a = 0.1): within 5 % of
 //    Mindlin. Measured 2.8 %, 9 x 9: 0.12 %, the shipped a/50: 0.04 % (from the stiff side).
 //    (The 0.75 % measured before the rotation supports acted on the MLS field was the error of
