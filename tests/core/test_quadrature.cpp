@@ -19,13 +19,17 @@
 // relative), 1e-8; the cap's square-to-disc map is not polynomial: 1e-3 at 17 x 17 (as in
 // test_geometry). Jitter independence: the same arithmetic on the same grid, compared exactly.
 // Patch energies: the strains are exact to round-off (~1e-14 relative), the weights to the
-// density's 1e-10, so 1e-8. Galerkin residual, measured on the plate (max over interior
-// particles / E d h eps): jitter 0 1e-11; jitter 0.1: 0.03 (9 x 9) to 0.05 (65 x 65); jitter
-// 0.3: 0.12 to 0.21, against 0.34-0.48 and 0.57-0.81 with the radius of the jittered cells
-// and Gauss points on them (the defect); bound 0.1 at jitter 0.1 and 0.3 at jitter 0.3.
+// density's 1e-10, so 1e-8. Galerkin residual (max over interior particles, in E d h eps,
+// seed 7, 17 x 17 and 33 x 33): regular 1e-12 and 2e-11 (bound 1e-9, round-off); jitter 0.1
+// 0.013 and 0.028 (bound 0.06); jitter 0.3 0.035 and 0.10 (bound 0.2). The bounds leave a
+// factor 2 for benign changes (support factor, seed) and catch the defect: radii from the
+// jittered cells and Gauss points on them gave 0.15 (jitter 0.1, 17 x 17) and 0.17, 0.50
+// (jitter 0.3).
+// (A 3x3 Gauss rule would cut the remaining error about five-fold, 4x4 about fifteen-fold.)
 #include <QtTest>
 
 #include <cmath>
+#include <memory>
 
 #include "core/geometry/generator.hpp"
 #include "core/shell/kernel.hpp"
@@ -162,8 +166,8 @@ class QuadratureTest : public QObject {
     QTest::addColumn<double>("jitter");
     QTest::addColumn<double>("bound");
     QTest::newRow("regular") << 0.0 << 1e-9;
-    QTest::newRow("jitter 0.1") << 0.1 << 0.1;
-    QTest::newRow("jitter 0.3") << 0.3 << 0.3;
+    QTest::newRow("jitter 0.1") << 0.1 << 0.06;
+    QTest::newRow("jitter 0.3") << 0.3 << 0.2;
   }
   void galerkin_patch_residual() {
     QFETCH(double, jitter);
@@ -184,6 +188,7 @@ class QuadratureTest : public QObject {
         if (std::abs(x[0]) > 0.5 - R || std::abs(x[1]) > 0.4 - R) continue;
         worst = std::max(worst, norm(f.f[a]) / (p.d * p.h * eps)), ++interior;
       }
+      qInfo("jitter %.1f, %d x %d: max interior residual %.3g E d h eps (%d particles)", jitter, count, count, worst, interior);
       QVERIFY(interior > 10);
       QVERIFY2(worst < bound, qPrintable(QString("%1 x %1: %2 E d h eps").arg(count).arg(worst)));
     }
