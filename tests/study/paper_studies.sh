@@ -1,7 +1,8 @@
 #!/bin/bash
 # The README's "Error against run time" studies, one after the other, single-threaded.
 # Run from the repository root after building: tests/study/paper_studies.sh [OUT_DIR]
-# (EXE=path/to/shellsph to use another build). About 8 minutes on the shared 2-core machine.
+# (EXE=path/to/shellsph to use another build; a GUI build draws study.png). About 2.5 minutes
+# (157 s wall, 62 s CPU at load average 8-10, 2026-12-13).
 set -u
 export OMP_NUM_THREADS=1
 EXE=${EXE:-./build/shellsph}

@@ -1,13 +1,15 @@
 // Thin plates (issue 8): the clamped plate quarter at d/a = 0.001, linear, 9 x 9 particles,
-// q = 1 Pa, kinetic damping (velocity smoothing needs 25 x more steps here: 256 000), against
+// q = 1 Pa, kinetic damping (velocity smoothing needs about 25 x more steps here), against
 // the Kirchhoff value k = 0.00126532 (the Mindlin value at d/a = 0.001 is 0.0012653, the same).
-//  - MLS order 3: locking-free at this thickness, within 2 % (measured +0.7 %; the 9 x 9
-//    discretisation error at d/a = 0.01, order 2, is 1.9 %).
+// Measured on main f69f30d (rotation supports on the MLS field):
+//  - MLS order 3: locking-free at this thickness, within 2 % (measured +0.55 %, 15 590 steps;
+//    17 x 17: -0.01 %; the 9 x 9 discretisation error at d/a = 0.01, order 2, is 2.3 %).
 //  - MLS order 2: transverse shear locking is visible: k below half the theory (measured
-//    -59 %). The test keeps that diagnosis honest: if the core removes the locking this
-//    assertion fails and the README "Stability" table must be updated.
-// At d/a = 0.0001 order 3 locks too (-63 %, 55 s): README, CORE_BUGS.md, and
-// pending_thin_plate_locking.cpp (no warning is given).
+//    -59.3 %, 8640 steps; 17 x 17: -10.1 %), and the run log warns about it. The test keeps
+//    that diagnosis honest: if the core removes the locking this assertion fails and the
+//    README "Stability" table must be updated.
+// At d/a = 0.0001, 9 x 9, order 3 locks too (-64 %, 63 940 steps, no warning at order 3; at
+// 17 x 17 it is within 0.5 %): README "Stability", CORE_BUGS.md.
 #include <QtTest>
 
 #include "stability_support.hpp"

@@ -7,12 +7,13 @@
 // 2.044 (d/a = 0.01); at d/a = 0.1 the nonlinear response stays within 0.5 % of the linear one
 // up to 100 MPa, where w/d = 0.0818 (nonlinear) vs 0.0822 (linear).
 //
-// Reduced level (default ctest). Convergence measured on this code (centre deflection error
-// against the reference, quarter model, spacing a/n):
-//   linear d/a 0.1:     a/10 +1.17 %, a/16 +0.51 %, a/20 +0.43 %, a/32 +0.23 %, a/40 +0.17 %, a/50 +0.12 %
-//   linear d/a 0.01:    a/10 -12.8 %, a/16 -1.9 %,  a/20 -1.03 %, a/32 -0.17 %, a/40 -0.05 %
-//   nonlinear d/a 0.02: a/10 -2.9 %,  a/20 -0.19 %, a/32 +0.04 %
-//   nonlinear d/a 0.01: a/10 -2.5 %,  a/20 -0.49 %, a/32 -0.14 %
+// Reduced level (default ctest). Convergence measured on main f69f30d (centre deflection error
+// against the reference, quarter model, spacing a/n; the linear series with the implicit solver,
+// which reaches the same equilibrium as kinetic damping, the nonlinear ones with kinetic damping):
+//   linear d/a 0.1:     a/10 -0.51 %, a/16 -0.12 %, a/20 -0.01 %, a/32 +0.05 %, a/40 +0.05 %, a/50 +0.04 %
+//   linear d/a 0.01:    a/10 -13.8 %, a/16 -2.30 %, a/20 -1.24 %, a/32 -0.25 %, a/40 -0.10 %
+//   nonlinear d/a 0.02: a/10 -3.92 %, a/20 -0.41 %, a/32 -0.06 %
+//   nonlinear d/a 0.01: a/10 -2.71 %, a/20 -0.47 %, a/32 -0.14 %
 // so the checks run d/a 0.1 and the nonlinear cases at a/20 and the thin linear plate at a/32
 // (where the error has settled below 0.5 %), each with a 1 % tolerance: twice the largest
 // measured error at that resolution, and well below the errors of a coarser model or of a

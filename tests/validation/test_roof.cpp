@@ -6,12 +6,13 @@
 // point of the AB and CA profiles within 2 % of the largest deflection (|w_B|); C on the
 // diaphragm does not move vertically (same 2 % of |w_B|).
 //
-// Reduced level: 13 x 13 particles on the quarter. Measured B / A errors on this code (count
-// per side): 9: +0.25 % / -0.29 %, 13: +0.77 % / +0.98 %, 17: +0.66 % / +0.95 %, 25: +0.28 %;
-// the coarse models are slightly too flexible and the error is not monotone below 17, so the
-// reduced check allows 1.5 % on B and 2 % on A (the largest measured coarse error plus half of
-// it). A 5 % error (the SPH regression quoted in benchmarks.md) or the one-point-per-cell
-// under-integration (+31 %) fails it.
+// Reduced level: 13 x 13 particles on the quarter. Measured B / A errors on main f69f30d
+// (count per side; 13 from this test, the others with the implicit solver, which reaches the same
+// equilibrium): 9: +0.04 % / -1.54 %, 13: +0.68 % / +0.27 %, 17: +0.59 % / +0.40 %,
+// 25: +0.35 % / +0.22 %; the models from 13 on are slightly too flexible and the error is not
+// monotone, so the reduced check allows 1.5 % on B and 2 % on A (about twice the largest error
+// measured from 13 on, and above the 9 x 9 model's A). A 5 % error (the SPH regression quoted in
+// benchmarks.md) or the one-point-per-cell under-integration (+21-27 % on B) fails it.
 // Full level: the shipped resolution, with the tolerances (B 1 %, A 2 %, profiles 2 %).
 #include <QtTest/QtTest>
 
