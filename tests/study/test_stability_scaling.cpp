@@ -14,10 +14,10 @@
 // iteration stops: |residual| < 1e-5 leaves an error in w of order 1e-5 relative, and the two
 // runs stop at different steps; 1e-4 covers that and is far below any unit-dependent defect
 // (an absolute length or energy threshold gives O(1) differences). nu: at 9 x 9 particles the
-// discretisation error of k is about -2 % (measured -1.9 % at nu = 0.3, -1.3 % at nu = 0.49:
-// the Poisson coupling of the edge moments is resolved differently), so the two k may differ by
-// up to that error's nu dependence: 1 % (0.1 % theory + a bound of half the discretisation
-// error); each k is within 3 % of theory.
+// discretisation error of k is about -2 % (measured on f69f30d: -2.1 % at nu = 0.3, -1.6 % at
+// nu = 0.49: the Poisson coupling of the edge moments is resolved differently; the two k within
+// 0.55 %), so the two k may differ by up to that error's nu dependence: 1 % (0.1 % theory + a
+// bound of half the discretisation error); each k is within 3 % of theory.
 #include <QtTest>
 
 #include "stability_support.hpp"
