@@ -64,8 +64,12 @@ ChildOutcome run_child(const ChildSpec& spec) {
       return o;
     }
     const double elapsed = std::chrono::duration<double>(Clock::now() - t0).count();
-    if (spec.timeout_s > 0 && elapsed > spec.timeout_s && !o.timed_out) {
+    if (spec.timeout_s > 0 && elapsed > spec.timeout_s && !o.timed_out && !o.stopped) {
       o.timed_out = true;
+      ::kill(pid, SIGKILL);
+    }
+    if (spec.stop && spec.stop->load() && !o.timed_out && !o.stopped) {
+      o.stopped = true;
       ::kill(pid, SIGKILL);
     }
     std::this_thread::sleep_for(std::chrono::milliseconds(10));

@@ -34,7 +34,10 @@ std::string run_stem(const std::string& dir, std::size_t index) {
 
 // Status and message of a run that gave no JSON report, from how the child ended.
 void describe_without_report(const ChildOutcome& o, const std::string& log, StudyRow& row) {
-  if (o.timed_out) {
+  if (o.stopped) {
+    row.status = "stopped";
+    row.message = "stopped by the user after " + number_text(o.elapsed_s, "%.1f") + " s";
+  } else if (o.timed_out) {
     row.status = "timeout";
     row.message = "killed after " + number_text(o.elapsed_s, "%.0f") + " s (study --timeout)";
   } else if (!o.started || !o.error.empty()) {
@@ -61,10 +64,11 @@ StudyRow run_one(const StudyPlan& plan, const RunnerSettings& rs, const Combinat
   const std::string stem = run_stem(rs.output_dir, index);
   spec.stdout_path = stem + ".out", spec.stderr_path = stem + ".log";
   spec.timeout_s = rs.timeout_s;
+  spec.stop = rs.stop;
   const ChildOutcome o = run_child(spec);
   row.process_s = o.elapsed_s;
   row.peak_memory_mb = o.max_rss_mb;
-  const std::string report = o.timed_out ? "" : last_json_line(spec.stdout_path);
+  const std::string report = o.timed_out || o.stopped ? "" : last_json_line(spec.stdout_path);
   if (report.empty()) {
     describe_without_report(o, spec.stderr_path, row);
     return row;
@@ -90,6 +94,7 @@ Study run_study(const StudyPlan& plan, const RunnerSettings& rs, StudyObserver* 
   make_directory(rs.output_dir + "/runs");
   const std::vector<Combination> all = combinations(plan.variations);
   for (std::size_t i = 0; i < all.size(); ++i) {
+    if (rs.stop && rs.stop->load()) break;
     if (observer) observer->on_start(i, all.size(), all[i]);
     s.rows.push_back(run_one(plan, rs, all[i], i));
     if (observer) observer->on_done(i, all.size(), s.rows.back());

@@ -5,3 +5,8 @@ shellsph_add_qtest(NAME test_gui_properties SOURCES test_gui_properties.cpp
 shellsph_add_qtest(NAME test_gui_window SOURCES test_gui_window.cpp gui_test_support.cpp
   LIBS shellsph_desktop GL TIMEOUT 900 LABELS gui
   ENV SHELLSPH_SCREENSHOT_DIR=${CMAKE_CURRENT_BINARY_DIR})
+# The Study panel starts `shellsph run` child processes: the test names the executable.
+shellsph_add_qtest(NAME test_gui_study SOURCES test_gui_study.cpp gui_test_support.cpp
+  LIBS shellsph_desktop GL TIMEOUT 600 LABELS gui study
+  ENV SHELLSPH_SCREENSHOT_DIR=${CMAKE_CURRENT_BINARY_DIR} SHELLSPH_EXECUTABLE=$<TARGET_FILE:shellsph>)
+add_dependencies(test_gui_study shellsph)

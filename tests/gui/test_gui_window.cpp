@@ -144,36 +144,55 @@ class TestGuiWindow : public QObject {
     QVERIFY(w.action("run")->isEnabled());
   }
 
-  // A dynamic run: the probe history grows live (several updates, each with more samples)
-  // while the solver runs, and the history plot panel exists before the run ends.
+  // A dynamic run: the probe history grows live while the solver runs, and the history plot
+  // panel exists before the run ends. Counted on the worker's side (every frame it sends, in
+  // order) and made deterministic by pausing the run at a frame: nothing here depends on how
+  // many throttled live updates or repaints a fast or a slow machine manages.
   void dynamicRunGrowsLivePlots() {
     MainWindow w;
     w.setConfirmOnClose(false);
     Case c = test::small_plate_case();
     c.analysis.type = AnalysisType::Dynamic;
-    c.analysis.end_time = 0.5;  // ~30000 steps, a few seconds: several throttled live updates
+    c.analysis.end_time = 0.5;
     w.newFromCase(c);
     w.show();
     QVERIFY(wait_for_preview(w));
-    std::vector<std::size_t> samples;
-    bool tab_during_run = false;
-    connect(w.runController(), &RunController::liveUpdate, &w,
-            [&](std::shared_ptr<const LiveUpdate> u) {
-              if (!u->so_far.histories.empty())
-                samples.push_back(u->so_far.histories[0].time.size());
-              for (int i = 0; i < w.plotTabs()->count(); ++i)
-                tab_during_run |= w.plotTabs()->tabText(i) == "Probe centre";
-            });
+    RunController* run = w.runController();
+    std::vector<std::size_t> samples;  // history samples of each frame the worker sent
+    connect(run, &RunController::workerFrame, &w, [&](std::shared_ptr<const LiveUpdate> u) {
+      samples.push_back(u->so_far.histories.empty() ? 0 : u->so_far.histories[0].time.size());
+    });
+    // Step frame by frame (the worker pauses itself after each) until a frame carries at least
+    // two history samples, i.e. something a history plot can draw.
+    run->pauseAtFrame(1);
     w.action("run")->trigger();
+    for (;;) {
+      QVERIFY(wait_until([&] { return run->state() != RunController::State::Running; }, 120000));
+      QCOMPARE(run->state(), RunController::State::Paused);  // not finished: paused at a frame
+      QCOMPARE(long(samples.size()), run->framesSent());
+      if (samples.back() >= 2) break;
+      run->pauseAtFrame(run->framesSent() + 1);
+      run->resume();
+    }
+    QCOMPARE(w.action("pause")->text(), QString("&Resume"));
+    // Paused mid-run: the newest frame reaches the view and the plots, the history tab appears.
+    auto has_history_tab = [&] {
+      for (int i = 0; i < w.plotTabs()->count(); ++i)
+        if (w.plotTabs()->tabText(i) == "Probe centre") return true;
+      return false;
+    };
+    QVERIFY(wait_until(has_history_tab, 20000));
+    QVERIFY(run->isBusy());
+    run->resume();
     QVERIFY(wait_until([&] { return idle(w); }, 180000));
     const auto r = w.document()->result();
     QVERIFY(r && r->status == RunStatus::Completed);
-    qInfo("%zu live updates, history samples at the updates: %zu ... %zu", samples.size(),
-          samples.empty() ? 0 : samples.front(), samples.empty() ? 0 : samples.back());
-    QVERIFY(samples.size() >= 2);
+    qInfo("%zu frames sent by the worker (%zu saved), history samples %zu ... %zu",
+          samples.size(), r->frames.size(), samples.front(), samples.back());
+    QCOMPARE(long(samples.size()), run->framesSent());
+    QVERIFY(samples.size() >= r->frames.size());  // every saved frame was posted live
     for (std::size_t k = 1; k < samples.size(); ++k) QVERIFY(samples[k] >= samples[k - 1]);
     QVERIFY(samples.back() > samples.front());
-    QVERIFY(tab_during_run);
     QVERIFY(r->frames.size() > 2);
     // Results controls: the slider spans the saved frames, moving it shows another frame.
     QCOMPARE(w.resultsPanel()->slider()->maximum(), int(r->frames.size()) - 1);
@@ -262,6 +281,7 @@ class TestGuiWindow : public QObject {
     lc.discretisation.spacing = 0.05;  // 21 x 21 particles and a tight tolerance:
     lc.analysis.tol_residual = 1e-10;  // a few seconds of solver work even on an idle machine
     lc.analysis.tol_kinetic = 1e-16;
+    lc.outputs.frame_every_steps = 100;  // saved frames: each one is posted to the GUI
     w.newFromCase(lc);
     w.show();
     QVERIFY(wait_for_preview(w));
@@ -292,12 +312,18 @@ class TestGuiWindow : public QObject {
     const double gui_cpu = thread_cpu_seconds() - cpu_before;
     const long renders = w.view()->renderCount() - renders_before;
     const double load = load_average();
+    const auto r = w.document()->result();
+    QVERIFY(r);
     qInfo(
-        "run %.2f s, %d ticks, %ld renders (%.1f/s); max gap %lld ms wall, %.0f ms GUI-thread "
-        "CPU; GUI thread busy %.0f%% of the run; machine load %.1f",
-        seconds, ticks, renders, renders / seconds, max_gap, 1000 * max_cpu_gap,
-        100 * gui_cpu / seconds, load);
-    QVERIFY(renders >= 2);  // the view was updated live
+        "run %.2f s, %d ticks, %ld frames sent by the worker (%zu saved), %ld renders (%.1f/s); "
+        "max gap %lld ms wall, %.0f ms GUI-thread CPU; GUI thread busy %.0f%% of the run; "
+        "machine load %.1f",
+        seconds, ticks, w.runController()->framesSent(), r->frames.size(), renders,
+        renders / seconds, max_gap, 1000 * max_cpu_gap, 100 * gui_cpu / seconds, load);
+    // The GUI had live work during the run: every saved frame was posted to it (counted by the
+    // worker; how many of them were rendered depends on the throttle and the machine).
+    QVERIFY2(r->frames.size() >= 3, qPrintable(QString::number(r->frames.size())));
+    QVERIFY(w.runController()->framesSent() >= long(r->frames.size()));
     QVERIFY2(max_cpu_gap < 0.200,
              qPrintable(QString("GUI thread busy %1 ms in one gap").arg(1000 * max_cpu_gap)));
     if (load < 2.5)

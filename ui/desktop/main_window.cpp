@@ -22,6 +22,7 @@
 #include "ui/desktop/preview_builder.hpp"
 #include "ui/desktop/property_editor.hpp"
 #include "ui/desktop/results_panel.hpp"
+#include "ui/desktop/study_panel.hpp"
 #include "ui/desktop/vtk_view_widget.hpp"
 
 namespace shellsph::desktop {
@@ -295,6 +296,14 @@ void MainWindow::createDocks() {
   splitDockWidget(plot_dock, log_dock, Qt::Horizontal);
   resizeDocks({plot_dock, log_dock}, {900, 450}, Qt::Horizontal);
   resizeDocks({plot_dock}, {300}, Qt::Vertical);
+
+  // Study (error against run time): a tab next to the plots, only for cases with references.
+  study_ = new StudyPanel(this);
+  study_->setObjectName("studyPanel");
+  study_dock_ = dock(tr("Study"), "studyDock", study_, Qt::BottomDockWidgetArea);
+  tabifyDockWidget(plot_dock, study_dock_);
+  study_dock_->hide();
+  study_dock_->toggleViewAction()->setVisible(false);
 }
 
 void MainWindow::createStatusBar() {

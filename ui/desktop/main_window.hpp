@@ -25,6 +25,7 @@ class PlotWidget;
 class PreviewBuilder;
 class PropertyEditor;
 class ResultsPanel;
+class StudyPanel;
 class VtkViewWidget;
 struct NodeRef;
 
@@ -42,6 +43,9 @@ class MainWindow : public QMainWindow {
   ResultsPanel* resultsPanel() { return results_; }
   QTabWidget* plotTabs() { return plots_; }
   QTableWidget* referenceTable() { return reference_; }
+  // The Study panel (error against run time); its dock is shown only for cases with references.
+  StudyPanel* studyPanel() { return study_; }
+  QDockWidget* studyDock() { return study_dock_; }
   QPlainTextEdit* logPane() { return log_; }
   const ShellModel* model() const { return model_.get(); }
   bool previewPending() const;
@@ -89,6 +93,7 @@ class MainWindow : public QMainWindow {
   void showResultFrame();
   void updatePlots(const RunResult& r, int frame);
   void updateReferenceTable(const RunResult* r);
+  void updateStudyPanel();
   void appendLog(const QString& line);
   // Files (main_window_file.cpp)
   bool maybeSave();
@@ -113,6 +118,8 @@ class MainWindow : public QMainWindow {
   QTabWidget* plots_ = nullptr;
   QTableWidget* reference_ = nullptr;
   QDockWidget* reference_dock_ = nullptr;
+  StudyPanel* study_ = nullptr;
+  QDockWidget* study_dock_ = nullptr;
   QDockWidget* plot_dock_ = nullptr;
   QDockWidget* log_dock_ = nullptr;
   QPlainTextEdit* log_ = nullptr;

@@ -1,5 +1,6 @@
 // MainWindow: editing the case (property edits, list items), validation and the live preview.
 #include <QAction>
+#include <QDockWidget>
 #include <QStatusBar>
 
 #include "core/io/case_json.hpp"
@@ -8,6 +9,8 @@
 #include "ui/desktop/main_window.hpp"
 #include "ui/desktop/preview_builder.hpp"
 #include "ui/desktop/property_editor.hpp"
+#include "ui/desktop/study_controller.hpp"
+#include "ui/desktop/study_panel.hpp"
 #include "ui/desktop/vtk_view_widget.hpp"
 
 namespace shellsph::desktop {
@@ -39,8 +42,28 @@ void MainWindow::onCaseChanged() {
   editor_->setIssue(path, message);
   if (message.isEmpty()) preview_->request(c);  // build_model validates again and may add more
   if (!doc_->resultIsCurrent()) updateReferenceTable(nullptr);
+  updateStudyPanel();
   updateTitle();
   updateActions();
+}
+
+void MainWindow::updateStudyPanel() {
+  const Case& c = doc_->currentCase();
+  study_->setCase(c);
+  // A study measures the error against the case's references: no references, no panel. The
+  // dock appears when a case gains references and goes when it loses them (a study in progress
+  // is stopped then); in between the user may close and reopen it from the View menu.
+  const bool offered = !c.references.empty();
+  QAction* toggle = study_dock_->toggleViewAction();
+  if (offered == toggle->isVisible()) return;
+  toggle->setVisible(offered);
+  study_dock_->setVisible(offered);
+  if (!offered) study_->controller()->stop();
+  if (!offered) return;
+  // Room for the controls, the diagram and the table: most of the bottom, taller than a plot.
+  study_dock_->raise();
+  resizeDocks({study_dock_, log_dock_}, {3 * width() / 4, width() / 4}, Qt::Horizontal);
+  resizeDocks({study_dock_}, {360}, Qt::Vertical);
 }
 
 void MainWindow::onPropertyEdited(const QString& path, const QVariant& value, bool mergeable) {

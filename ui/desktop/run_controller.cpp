@@ -1,5 +1,6 @@
 #include "ui/desktop/run_controller.hpp"
 
+#include <algorithm>
 #include <exception>
 
 #ifdef __linux__
@@ -22,6 +23,7 @@ RunController::RunController(QObject* parent) : QObject(parent) {
   connect(worker_, &RunWorker::progress, this, &RunController::progress);
   connect(worker_, &RunWorker::update, this, &RunController::onWorkerUpdate);
   connect(worker_, &RunWorker::done, this, &RunController::onWorkerDone);
+  connect(worker_, &RunWorker::pausedItself, this, &RunController::onWorkerPaused);
   live_timer_.setInterval(100);  // ~10 Hz live view and plots
   connect(&live_timer_, &QTimer::timeout, this, &RunController::flushLive);
   thread_.setObjectName("shellsph-solver");
@@ -44,6 +46,7 @@ void RunController::setState(State s) {
 void RunController::start(const Case& c) {
   if (isBusy()) return;
   worker_->stop_flag = false;
+  worker_->frames_sent = 0;
   worker_->setPaused(false);
   pending_.reset();
   setState(State::Running);
@@ -70,7 +73,20 @@ void RunController::stop() {
   setState(State::Stopping);
 }
 
+long RunController::framesSent() const {
+  return worker_->frames_sent.load();
+}
+
+void RunController::pauseAtFrame(long n) {
+  worker_->pause_at = std::max(0L, n);
+}
+
+void RunController::onWorkerPaused() {
+  if (state_ == State::Running) setState(State::Paused);
+}
+
 void RunController::onWorkerUpdate(std::shared_ptr<const LiveUpdate> u) {
+  emit workerFrame(u);
   pending_ = std::move(u);
 }
 
@@ -83,6 +99,7 @@ void RunController::flushLive() {
 void RunController::onWorkerDone(std::shared_ptr<const RunResult> result, const QString& error) {
   live_timer_.stop();
   pending_.reset();
+  worker_->pause_at = 0;
   setState(State::Idle);
   if (result)
     emit finished(std::move(result));
@@ -128,6 +145,13 @@ void RunWorker::on_frame(const Frame& frame, const RunResult& so_far) {
   r.energies = so_far.energies;
   r.convergence = so_far.convergence;
   emit update(std::move(u));
+  const long n = ++frames_sent;
+  const long at = pause_at.load();
+  if (at > 0 && n >= at) {
+    pause_at = 0;
+    setPaused(true);
+    emit pausedItself();
+  }
   waitWhilePaused();
 }
 

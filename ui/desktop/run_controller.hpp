@@ -36,6 +36,13 @@ class RunController : public QObject {
   bool isBusy() const { return state_ != State::Idle; }
   // Minimum interval between liveUpdate signals [ms] (the GUI renders at this rate at most).
   void setLiveInterval(int ms) { live_timer_.setInterval(ms); }
+  // Frames the worker has sent in the current (or last) run, saved and live ones: counted on
+  // the worker's side, so it does not depend on how often the GUI repaints.
+  long framesSent() const;
+  // Pauses the run as soon as the worker has sent frame `n` (1 = the first of the run; 0 = no
+  // such pause). The worker blocks right after posting that frame, so the run can be looked at
+  // in exactly that state; resume() continues. Cleared when reached and when the run ends.
+  void pauseAtFrame(long n);
 
  public slots:
   void start(const shellsph::Case& c);
@@ -47,6 +54,8 @@ class RunController : public QObject {
   void stateChanged(shellsph::desktop::RunController::State state);
   void logLine(const QString& line);
   void progress(const shellsph::Progress& p);
+  // Every frame the worker sends, in order (not throttled; for counting, not for rendering).
+  void workerFrame(std::shared_ptr<const shellsph::desktop::LiveUpdate> update);
   // Throttled: at most one per live interval, always the newest snapshot.
   void liveUpdate(std::shared_ptr<const shellsph::desktop::LiveUpdate> update);
   void finished(std::shared_ptr<const shellsph::RunResult> result);
@@ -56,6 +65,7 @@ class RunController : public QObject {
   void onWorkerUpdate(std::shared_ptr<const shellsph::desktop::LiveUpdate> update);
   void onWorkerDone(std::shared_ptr<const shellsph::RunResult> result, const QString& error);
   void flushLive();
+  void onWorkerPaused();
 
  private:
   void setState(State s);
@@ -71,6 +81,8 @@ class RunWorker : public QObject, public RunObserver {
   Q_OBJECT
  public:
   std::atomic<bool> stop_flag{false};
+  std::atomic<long> frames_sent{0};  // frames posted in this run
+  std::atomic<long> pause_at{0};     // > 0: pause after posting this frame
   void setPaused(bool paused);
 
   void on_log(const std::string& line) override;
@@ -85,6 +97,7 @@ class RunWorker : public QObject, public RunObserver {
   void progress(const shellsph::Progress& p);
   void update(std::shared_ptr<const shellsph::desktop::LiveUpdate> update);
   void done(std::shared_ptr<const shellsph::RunResult> result, const QString& error);
+  void pausedItself();  // pause_at was reached
 
  private:
   void waitWhilePaused();

@@ -108,7 +108,10 @@ void style_axis(vtkAxis* axis, const std::string& title, const AxisMap& m, doubl
 void add_series(vtkChartXY* chart, const Series& s, int colour_index, const AxisMap& mx,
                 const AxisMap& my) {
   if (s.x.empty()) return;
-  vtkPlot* plot = chart->AddPlot(vtkChart::LINE);
+  // A single point is drawn as a marker: VTK cannot draw a line through one point (and logs an
+  // error each render), e.g. for the first finished run of a study.
+  const bool single = s.x.size() == 1 && s.markers;
+  vtkPlot* plot = chart->AddPlot(single ? vtkChart::POINTS : vtkChart::LINE);
   plot->SetInputData(table_of(s, mx, my), 0, 1);
   plot->SetLabel(s.label);
   if (s.reference) {
@@ -119,9 +122,9 @@ void add_series(vtkChartXY* chart, const Series& s, int colour_index, const Axis
     plot->GetPen()->SetColor(c[0], c[1], c[2]);
   }
   plot->SetWidth(2.5);
-  if (auto* line = vtkPlotLine::SafeDownCast(plot)) {
-    line->SetMarkerStyle(s.markers ? vtkPlotPoints::CIRCLE : vtkPlotPoints::NONE);
-    line->SetMarkerSize(9.0);
+  if (auto* points = vtkPlotPoints::SafeDownCast(plot)) {  // vtkPlotLine is a vtkPlotPoints
+    points->SetMarkerStyle(s.markers ? vtkPlotPoints::CIRCLE : vtkPlotPoints::NONE);
+    points->SetMarkerSize(9.0);
   }
 }
 

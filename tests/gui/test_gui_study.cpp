@@ -1,0 +1,271 @@
+// The Study panel under Xvfb: present only for a case with references; bad variations are
+// refused with the core's message before anything runs; a small study (the shipped clamped
+// plate at two coarse spacings and two static methods, each run a child `shellsph run`) fills
+// the table and the work-precision diagram as each run finishes; export writes the files; Stop
+// ends a study. Waits on signals with generous timeouts and counts rows and series, never
+// repaints or timings.
+#include <QAction>
+#include <QApplication>
+#include <QCheckBox>
+#include <QDir>
+#include <QDockWidget>
+#include <QFile>
+#include <QImage>
+#include <QLabel>
+#include <QLineEdit>
+#include <QPlainTextEdit>
+#include <QSignalSpy>
+#include <QStandardPaths>
+#include <QFileInfo>
+#include <QTableWidget>
+#include <QTemporaryDir>
+#include <QTest>
+#include <cmath>
+
+#include "tests/gui/gui_test_support.hpp"
+#include "ui/desktop/file_io.hpp"
+#include "ui/desktop/main_window.hpp"
+#include "ui/desktop/plot_widget.hpp"
+#include "ui/desktop/study_controller.hpp"
+#include "ui/desktop/study_panel.hpp"
+#include "ui/desktop/surface_format.hpp"
+
+using namespace shellsph;
+using namespace shellsph::desktop;
+using shellsph::test::wait_until;
+
+namespace {
+
+const QString kPlate = QString(SHELLSPH_SOURCE_DIR) + "/cases/clamped_plate.json";
+
+QString out_dir() {
+  const QByteArray d = qgetenv("SHELLSPH_SCREENSHOT_DIR");
+  return d.isEmpty() ? QDir::currentPath() : QString::fromLocal8Bit(d);
+}
+
+// Ticks exactly the given presets with these values, clears the free lines.
+void choose(StudyPanel* p, const std::vector<std::pair<QString, QString>>& vary) {
+  for (const char* path : {"discretisation.spacing", "discretisation.mls_order",
+                           "analysis.static_method", "analysis.dt_safety"})
+    if (QCheckBox* c = p->presetCheck(path)) c->setChecked(false);
+  for (const auto& [path, values] : vary) {
+    QVERIFY2(p->presetCheck(path), qPrintable(path));
+    p->presetCheck(path)->setChecked(true);
+    p->presetValues(path)->setText(values);
+    p->presetValues(path)->setModified(true);
+    p->presetValues(path)->setCursorPosition(0);
+  }
+  p->extraVariations()->clear();
+}
+
+int series_points(const PlotWidget* plot) {
+  int n = 0;
+  for (const auto& s : plot->data().spec.series) n += int(s.x.size());
+  return n;
+}
+
+int column(QTableWidget* t, const QString& header) {
+  for (int c = 0; c < t->columnCount(); ++c)
+    if (t->horizontalHeaderItem(c)->text() == header) return c;
+  return -1;
+}
+
+}  // namespace
+
+class TestGuiStudy : public QObject {
+  Q_OBJECT
+ private slots:
+  void initTestCase() {
+    QStandardPaths::setTestModeEnabled(true);
+    QVERIFY2(QFileInfo(qEnvironmentVariable("SHELLSPH_EXECUTABLE")).isExecutable(),
+             "SHELLSPH_EXECUTABLE must name the shellsph program");
+  }
+
+  // No references, no panel (dock hidden, not even in the View menu); a case with references
+  // shows it, with presets only for the settings the case uses.
+  void panelOnlyForCasesWithReferences() {
+    MainWindow w;
+    w.setConfirmOnClose(false);
+    Case plain = test::small_plate_case();
+    plain.references.clear();
+    w.newFromCase(plain);
+    w.show();
+    QVERIFY(QTest::qWaitForWindowExposed(&w));
+    QVERIFY(!w.studyDock()->isVisible());
+    QVERIFY(!w.studyDock()->toggleViewAction()->isVisible());
+    QString error;
+    QVERIFY2(w.openFile(kPlate, &error), qPrintable(error));
+    QVERIFY(!w.document()->currentCase().references.empty());
+    QVERIFY(wait_until([&] { return w.studyDock()->isVisible(); }, 5000));
+    QVERIFY(w.studyDock()->toggleViewAction()->isVisible());
+    StudyPanel* p = w.studyPanel();
+    QVERIFY(p->presetCheck("discretisation.spacing"));
+    QVERIFY(p->presetCheck("analysis.static_method"));  // a static case
+    QVERIFY(p->presetCheck("discretisation.spacing")->isChecked());
+    QCOMPARE(p->presetValues("discretisation.spacing")->text(), QString("0.08,0.04,0.02"));
+    Case dynamic = w.document()->currentCase();
+    dynamic.analysis.type = AnalysisType::Dynamic;
+    w.newFromCase(dynamic);
+    QVERIFY(!p->presetCheck("analysis.static_method"));  // a dynamic case has no static method
+    QVERIFY(p->presetCheck("analysis.dt_safety"));
+    w.newFromCase(plain);
+    QVERIFY(!w.studyDock()->isVisible());
+    QVERIFY(!w.studyDock()->toggleViewAction()->isVisible());
+  }
+
+  // Bad input is refused before anything runs, with the core's message naming field, value and
+  // what is allowed; the preset's entry is marked.
+  void badVariationsAreNamed() {
+    MainWindow w;
+    w.setConfirmOnClose(false);
+    QString error;
+    QVERIFY2(w.openFile(kPlate, &error), qPrintable(error));
+    w.show();
+    StudyPanel* p = w.studyPanel();
+    QSignalSpy started(p->controller(), &StudyController::started);
+    choose(p, {{"discretisation.mls_order", "2,7"}});
+    QVERIFY(!p->startStudy(&error));
+    QVERIFY2(error.contains("discretisation.mls_order") && error.contains("7"), qPrintable(error));
+    QVERIFY2(error.contains("2") && error.contains("4"), qPrintable(error));  // allowed 2..4
+    QVERIFY(p->message()->isVisibleTo(p));
+    QVERIFY(p->presetValues("discretisation.mls_order")->styleSheet().contains("background"));
+    choose(p, {});
+    p->extraVariations()->setPlainText("discretisation.spacnig=0.1,0.05");
+    QVERIFY(!p->startStudy(&error));
+    QVERIFY2(error.contains("spacnig") && error.contains("spacing"), qPrintable(error));
+    p->extraVariations()->setPlainText("analysis.static_method");
+    QVERIFY(!p->startStudy(&error));
+    QVERIFY2(error.contains("PATH=V1,V2"), qPrintable(error));
+    p->extraVariations()->clear();
+    QVERIFY(!p->startStudy(&error));
+    QVERIFY2(error.contains("nothing to vary"), qPrintable(error));
+    QCOMPARE(started.count(), 0);
+    QVERIFY(!p->controller()->isBusy());
+    QCOMPARE(p->table()->rowCount(), 0);
+  }
+
+  // Two coarse spacings x two static methods of the shipped plate: 4 runs, 2 series. The
+  // table and the diagram grow with each finished run; the table shows what the core's runner
+  // measured. Plausibility of those numbers against the Mindlin reference (k = 0.0015046): on
+  // the 5 x 5 quarter the error is a few per cent (-2.8 % measured on main, Dec 2026), so 5 %;
+  // on 9 x 9 the case's own tolerance, 1 % (-0.12 % measured). Both methods stop at the same
+  // discrete equilibrium (README: equal to 0.01 %), so they must agree to 0.1 % of the value.
+  // A wrong quantity, sign, unit or row order breaks these bounds.
+  void studyFillsTableAndDiagram() {
+    MainWindow w;
+    w.setConfirmOnClose(false);
+    QString error;
+    QVERIFY2(w.openFile(kPlate, &error), qPrintable(error));
+    w.resize(1600, 1000);
+    w.show();
+    QVERIFY(QTest::qWaitForWindowExposed(&w));
+    w.studyDock()->raise();
+    StudyPanel* p = w.studyPanel();
+    choose(p, {{"discretisation.spacing", "0.125,0.0625"},
+               {"analysis.static_method", "implicit,dynamic_relaxation"}});
+    std::vector<int> rows_seen, points_seen;
+    connect(p->controller(), &StudyController::rowFinished, this, [&] {
+      rows_seen.push_back(p->table()->rowCount());
+      points_seen.push_back(series_points(p->plot()));
+    });
+    QSignalSpy finished(p, &StudyPanel::studyFinished);
+    QVERIFY2(p->startStudy(&error), qPrintable(error));
+    QVERIFY(p->controller()->isBusy());
+    QVERIFY(finished.wait(300000));
+    QVERIFY(!p->controller()->isBusy());
+    // Live: after the k-th run the table has k rows and the diagram k points.
+    QCOMPARE(rows_seen, (std::vector<int>{1, 2, 3, 4}));
+    QCOMPARE(points_seen, (std::vector<int>{1, 2, 3, 4}));
+
+    const study::Study& s = p->controller()->study();
+    QCOMPARE(int(s.rows.size()), 4);
+    QTableWidget* t = p->table();
+    QCOMPARE(t->rowCount(), 4);
+    const int c_spacing = column(t, "spacing"), c_method = column(t, "static_method");
+    const int c_particles = column(t, "Particles"), c_err = column(t, "centre deflection error");
+    const int c_status = column(t, "Status");
+    QVERIFY(c_spacing >= 0 && c_method >= 0 && c_particles >= 0 && c_err >= 0 && c_status >= 0);
+    const QString spacing[] = {"0.125", "0.125", "0.0625", "0.0625"};
+    const QString method[] = {"implicit", "dynamic_relaxation", "implicit", "dynamic_relaxation"};
+    const QString particles[] = {"25", "25", "81", "81"};  // 5 x 5 and 9 x 9 on the quarter
+    for (int r = 0; r < 4; ++r) {
+      QCOMPARE(t->item(r, c_spacing)->text(), spacing[r]);
+      QCOMPARE(t->item(r, c_method)->text(), method[r]);
+      QCOMPARE(t->item(r, c_particles)->text(), particles[r]);
+      QCOMPARE(t->item(r, c_status)->text(), QString("converged"));
+      const study::QuantityResult& q = s.rows[std::size_t(r)].quantities.at(0);
+      QVERIFY(q.measured);
+      QVERIFY2(q.rel_error < (r < 2 ? 0.05 : 0.01), qPrintable(QString::number(q.rel_error)));
+      const double shown = t->item(r, c_err)->text().remove('%').trimmed().toDouble();
+      QVERIFY(std::abs(shown - 100 * (q.computed - q.expected) / q.expected) < 0.006);
+    }
+    for (std::size_t r : {0u, 2u}) {
+      const auto& a = s.rows[r].quantities.at(0);
+      const auto& b = s.rows[r + 1].quantities.at(0);
+      QVERIFY2(std::abs(a.computed - b.computed) < 1e-3 * std::abs(a.expected),
+               qPrintable(QString("%1 vs %2").arg(a.computed).arg(b.computed)));
+    }
+    // The diagram: log-log, one series per static method, two resolutions each.
+    const scene::PlotSpec& spec = p->plot()->data().spec;
+    QVERIFY(spec.log_x && spec.log_y);
+    QCOMPARE(int(spec.series.size()), 2);
+    for (const auto& ser : spec.series) QCOMPARE(int(ser.x.size()), 2);
+    QCOMPARE(QString::fromStdString(spec.series[0].label), QString("static_method=implicit"));
+    QVERIFY(p->plot()->isVisible());
+
+    QTest::qWait(300);
+    const QString shot = QDir(out_dir()).filePath("gui_study_panel.png");
+    QVERIFY(w.grab().save(shot));
+    qInfo("screenshot: %s", qPrintable(shot));
+
+    // Export: study.csv (header + one line per run), study.md, study.png, case.json; nothing
+    // else is left in the folder (the temporary files were renamed).
+    QTemporaryDir out;
+    QCOMPARE(p->exportTo(out.path(), &error), 4);
+    QDir d(out.path());
+    QCOMPARE(d.entryList(QDir::Files, QDir::Name),
+             (QStringList{"case.json", "study.csv", "study.md", "study.png"}));
+    QFile csv(d.filePath("study.csv"));
+    QVERIFY(csv.open(QIODevice::ReadOnly));
+    const QList<QByteArray> lines = csv.readAll().trimmed().split('\n');
+    QCOMPARE(lines.size(), 5);
+    QVERIFY(lines[0].startsWith("discretisation.spacing,analysis.static_method,"));
+    QVERIFY(!QImage(d.filePath("study.png")).isNull());
+    QVERIFY(load_case(d.filePath("case.json")).name == "clamped_plate");
+  }
+
+  // Stop during a run: the child is killed, the study ends early, the panel is idle again.
+  void stopEndsTheStudy() {
+    MainWindow w;
+    w.setConfirmOnClose(false);
+    QString error;
+    QVERIFY2(w.openFile(kPlate, &error), qPrintable(error));
+    w.show();
+    StudyPanel* p = w.studyPanel();
+    // Velocity smoothing at these spacings: seconds to a minute per run (README).
+    choose(p, {{"discretisation.spacing", "0.03125,0.025,0.02"},
+               {"analysis.static_method", "velocity_smoothing"}});
+    QSignalSpy run_started(p->controller(), &StudyController::runStarted);
+    QSignalSpy finished(p->controller(), &StudyController::finished);
+    QVERIFY2(p->startStudy(&error), qPrintable(error));
+    QVERIFY(run_started.wait(60000));
+    p->stopStudy();
+    QVERIFY(finished.count() == 1 || finished.wait(60000));
+    QCOMPARE(finished.at(0).at(0).toBool(), true);  // stopped
+    QVERIFY(!p->controller()->isBusy());
+    const auto& rows = p->controller()->study().rows;
+    QVERIFY(rows.size() < 3);
+    QVERIFY(!rows.empty() && rows.back().status == "stopped");
+    QCOMPARE(p->table()->rowCount(), int(rows.size()));
+  }
+};
+
+int main(int argc, char** argv) {
+  set_default_surface_format();
+  QApplication app(argc, argv);
+  QApplication::setStyle("Fusion");
+  TestGuiStudy t;
+  return QTest::qExec(&t, argc, argv);
+}
+
+#include "test_gui_study.moc"
