@@ -10,13 +10,13 @@
 #include <QDir>
 #include <QDockWidget>
 #include <QFile>
+#include <QFileInfo>
 #include <QImage>
 #include <QLabel>
 #include <QLineEdit>
 #include <QPlainTextEdit>
 #include <QSignalSpy>
 #include <QStandardPaths>
-#include <QFileInfo>
 #include <QTableWidget>
 #include <QTemporaryDir>
 #include <QTest>

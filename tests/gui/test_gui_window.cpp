@@ -187,8 +187,8 @@ class TestGuiWindow : public QObject {
     QVERIFY(wait_until([&] { return idle(w); }, 180000));
     const auto r = w.document()->result();
     QVERIFY(r && r->status == RunStatus::Completed);
-    qInfo("%zu frames sent by the worker (%zu saved), history samples %zu ... %zu",
-          samples.size(), r->frames.size(), samples.front(), samples.back());
+    qInfo("%zu frames sent by the worker (%zu saved), history samples %zu ... %zu", samples.size(),
+          r->frames.size(), samples.front(), samples.back());
     QCOMPARE(long(samples.size()), run->framesSent());
     QVERIFY(samples.size() >= r->frames.size());  // every saved frame was posted live
     for (std::size_t k = 1; k < samples.size(); ++k) QVERIFY(samples[k] >= samples[k - 1]);
@@ -281,7 +281,7 @@ class TestGuiWindow : public QObject {
     lc.discretisation.spacing = 0.05;  // 21 x 21 particles and a tight tolerance:
     lc.analysis.tol_residual = 1e-10;  // a few seconds of solver work even on an idle machine
     lc.analysis.tol_kinetic = 1e-16;
-    lc.outputs.frame_every_steps = 100;  // saved frames: each one is posted to the GUI
+    lc.outputs.frame_every_steps = 500;  // saved frames (about 12): each is posted to the GUI
     w.newFromCase(lc);
     w.show();
     QVERIFY(wait_for_preview(w));

@@ -2,8 +2,8 @@
 
 #include <QCoreApplication>
 #include <QDir>
-#include <QRegularExpression>
 #include <QFileInfo>
+#include <QRegularExpression>
 #include <QTemporaryDir>
 #include <exception>
 
@@ -118,7 +118,8 @@ void StudyController::onRowDone(int index, int count, std::shared_ptr<const stud
   emit rowFinished(index, count);
 }
 
-void StudyController::onWorkerDone(std::shared_ptr<const study::Study> result, const QString& error) {
+void StudyController::onWorkerDone(std::shared_ptr<const study::Study> result,
+                                   const QString& error) {
   if (result) study_.rows = result->rows;  // the runner's final list (same rows, same order)
   busy_ = false;
   emit finished(stop_requested_, error);
@@ -126,7 +127,8 @@ void StudyController::onWorkerDone(std::shared_ptr<const study::Study> result, c
 
 void StudyWorker::on_start(std::size_t index, std::size_t count, const study::Combination& c) {
   QString what;
-  for (const std::string& a : c.assignments) what += (what.isEmpty() ? "" : "  ") + QString::fromStdString(a);
+  for (const std::string& a : c.assignments)
+    what += (what.isEmpty() ? "" : "  ") + QString::fromStdString(a);
   emit runStarted(int(index), int(count), what);
 }
 

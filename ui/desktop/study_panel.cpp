@@ -112,7 +112,8 @@ QWidget* StudyPanel::createControls() {
             tr("Fraction of the stable time step (explicit steps)"));
   extra_ = new QPlainTextEdit(vary);
   extra_->setObjectName("studyExtra");
-  extra_->setPlaceholderText(tr("More: one PATH=V1,V2,... per line, e.g.\ndiscretisation.support_factor=1.6,2.0"));
+  extra_->setPlaceholderText(
+      tr("More: one PATH=V1,V2,... per line, e.g.\ndiscretisation.support_factor=1.6,2.0"));
   extra_->setFixedHeight(46);
   extra_->setToolTip(tr("Any case field by its dotted JSON path (as shellsph run --set)"));
   grid->addWidget(extra_, grid->rowCount(), 0, 1, 2);
@@ -147,7 +148,8 @@ QWidget* StudyPanel::createControls() {
   progress_->setRange(0, 1);
   progress_->setValue(0);
   v->addWidget(progress_);
-  status_ = new QLabel(tr("Each run is a separate shellsph process; wall time and memory are its own."), box);
+  status_ = new QLabel(
+      tr("Each run is a separate shellsph process; wall time and memory are its own."), box);
   status_->setObjectName("studyStatus");
   status_->setWordWrap(true);
   status_->setStyleSheet("color: #444;");
@@ -229,8 +231,9 @@ std::vector<study::Variation> StudyPanel::variations() const {
     out.push_back(study::parse_variation(line.trimmed().toStdString()));
   }
   if (out.empty())
-    throw InputError("vary", "nothing to vary: tick a setting or type PATH=V1,V2,... (a study "
-                             "needs at least one varied setting)");
+    throw InputError("vary",
+                     "nothing to vary: tick a setting or type PATH=V1,V2,... (a study "
+                     "needs at least one varied setting)");
   return out;
 }
 
@@ -300,10 +303,10 @@ void StudyPanel::onFinished(bool stopped, const QString& error) {
   const auto& rows = controller_->study().rows;
   int ok = 0;
   for (const auto& r : rows) ok += r.status == "converged" || r.status == "completed";
-  if (!error.isEmpty())
-    showError(error);
-  status_->setText(stopped ? tr("Stopped after %1 of %2 runs.").arg(rows.size()).arg(controller_->runCount())
-                           : tr("Done: %1 runs, %2 succeeded.").arg(rows.size()).arg(ok));
+  if (!error.isEmpty()) showError(error);
+  status_->setText(
+      stopped ? tr("Stopped after %1 of %2 runs.").arg(rows.size()).arg(controller_->runCount())
+              : tr("Done: %1 runs, %2 succeeded.").arg(rows.size()).arg(ok));
   progress_->setValue(int(rows.size()));
   rebuildTable();
   rebuildPlot();

@@ -59,17 +59,20 @@ void StudyPanel::rebuildTable() {
   table_->setColumnCount(int(headers.size()));
   table_->setHorizontalHeaderLabels(headers);
   for (int k = 0; k < fixed; ++k)
-    table_->horizontalHeaderItem(k)->setToolTip(QString::fromStdString(s.variations[std::size_t(k)].path));
+    table_->horizontalHeaderItem(k)->setToolTip(
+        QString::fromStdString(s.variations[std::size_t(k)].path));
   table_->setRowCount(int(s.rows.size()));
   for (int row = 0; row < int(s.rows.size()); ++row) {
     const study::StudyRow& r = s.rows[std::size_t(row)];
     int col = 0;
-    for (const std::string& v : r.values) table_->setItem(row, col++, cell(QString::fromStdString(v), false));
+    for (const std::string& v : r.values)
+      table_->setItem(row, col++, cell(QString::fromStdString(v), false));
     for (const std::string& n : names) {
       const study::QuantityResult* q = find_quantity(r, n);
       QTableWidgetItem* item = cell(error_text(q));
       if (q && q->measured)
-        item->setToolTip(tr("computed %1, expected %2").arg(q->computed, 0, 'g', 6).arg(q->expected, 0, 'g', 6));
+        item->setToolTip(
+            tr("computed %1, expected %2").arg(q->computed, 0, 'g', 6).arg(q->expected, 0, 'g', 6));
       table_->setItem(row, col++, item);
     }
     table_->setItem(row, col++, cell(QString::number(r.particles)));
@@ -103,14 +106,15 @@ int StudyPanel::exportTo(const QString& dir, QString* error) {
   const study::Study& s = controller_->study();
   try {
     if (s.rows.empty()) throw std::runtime_error("no study results to export");
-    if (!QDir().mkpath(dir)) throw std::runtime_error("cannot create the folder " + dir.toStdString());
+    if (!QDir().mkpath(dir))
+      throw std::runtime_error("cannot create the folder " + dir.toStdString());
     const std::string d = dir.toStdString();
-    study::write_study_tables(s, d);  // study.csv, study.md: temporary file, then rename
+    study::write_study_tables(s, d);            // study.csv, study.md: temporary file, then rename
     write_case(d + "/case.json", study_case_);  // the case the study ran
     int files = 3;
     if (plot_stack_->currentWidget() == plot_) {
       plot_stack_->setCurrentWidget(plot_);
-      const QImage img = plot_->snapshot();  // the diagram as drawn by the panel
+      const QImage img = plot_->snapshot();          // the diagram as drawn by the panel
       QSaveFile f(QDir(dir).filePath("study.png"));  // writes a temporary file, renames on commit
       if (img.isNull() || !f.open(QIODevice::WriteOnly) || !img.save(&f, "PNG") || !f.commit())
         throw std::runtime_error("cannot write " + QDir(dir).filePath("study.png").toStdString());
