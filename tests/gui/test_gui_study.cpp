@@ -169,10 +169,14 @@ class TestGuiStudy : public QObject {
       points_seen.push_back(series_points(p->plot()));
     });
     QSignalSpy finished(p, &StudyPanel::studyFinished);
+    QVERIFY(test::wait_for_preview(w));
+    QVERIFY(w.action("run")->isEnabled());
     QVERIFY2(p->startStudy(&error), qPrintable(error));
     QVERIFY(p->controller()->isBusy());
+    QVERIFY(!w.action("run")->isEnabled());  // one measurement at a time
     QVERIFY(finished.wait(300000));
     QVERIFY(!p->controller()->isBusy());
+    QVERIFY(w.action("run")->isEnabled());
     // Live: after the k-th run the table has k rows and the diagram k points.
     QCOMPARE(rows_seen, (std::vector<int>{1, 2, 3, 4}));
     QCOMPARE(points_seen, (std::vector<int>{1, 2, 3, 4}));

@@ -22,6 +22,7 @@
 #include "ui/desktop/preview_builder.hpp"
 #include "ui/desktop/property_editor.hpp"
 #include "ui/desktop/results_panel.hpp"
+#include "ui/desktop/study_controller.hpp"
 #include "ui/desktop/study_panel.hpp"
 #include "ui/desktop/vtk_view_widget.hpp"
 
@@ -304,6 +305,10 @@ void MainWindow::createDocks() {
   tabifyDockWidget(plot_dock, study_dock_);
   study_dock_->hide();
   study_dock_->toggleViewAction()->setVisible(false);
+  // One measurement at a time: a study and a run in this window would share the CPU and
+  // distort the study's wall times.
+  connect(study_, &StudyPanel::studyStarted, this, [this] { updateActions(); });
+  connect(study_, &StudyPanel::studyFinished, this, [this] { updateActions(); });
 }
 
 void MainWindow::createStatusBar() {
@@ -331,9 +336,13 @@ void MainWindow::updateTitle() {
 void MainWindow::updateActions() {
   const auto s = run_->state();
   const bool idle = s == RunController::State::Idle;
-  action("run")->setEnabled(idle && model_ && validation_error_.isEmpty());
-  action("run")->setToolTip(
-      validation_error_.isEmpty() ? tr("Run (F5)") : tr("Cannot run: %1").arg(validation_error_));
+  const bool studying = study_ && study_->controller()->isBusy();
+  action("run")->setEnabled(idle && model_ && validation_error_.isEmpty() && !studying);
+  action("run")->setToolTip(!validation_error_.isEmpty()
+                                ? tr("Cannot run: %1").arg(validation_error_)
+                            : studying ? tr("Cannot run while a study is running (Study panel)")
+                                       : tr("Run (F5)"));
+  if (study_) study_->setBlocked(idle ? QString() : tr("a run is in progress in this window"));
   action("pause")->setEnabled(s == RunController::State::Running ||
                               s == RunController::State::Paused);
   action("pause")->setText(s == RunController::State::Paused ? tr("&Resume") : tr("&Pause"));

@@ -15,6 +15,8 @@
 #include "ui/desktop/plot_data.hpp"
 #include "ui/desktop/plot_widget.hpp"
 #include "ui/desktop/results_panel.hpp"
+#include "ui/desktop/study_controller.hpp"
+#include "ui/desktop/study_panel.hpp"
 #include "ui/desktop/vtk_view_widget.hpp"
 
 namespace shellsph::desktop {
@@ -30,7 +32,8 @@ QString duration(double s) {
 }  // namespace
 
 void MainWindow::startRun() {
-  if (run_->isBusy() || !validation_error_.isEmpty() || !model_) return;
+  if (run_->isBusy() || !validation_error_.isEmpty() || !model_ || study_->controller()->isBusy())
+    return;
   log_->clear();
   live_.reset();
   results_->setFrames({}, true);

@@ -192,7 +192,6 @@ void StudyPanel::setCase(const Case& c) {
 }
 
 void StudyPanel::fillPresets(const Case& c) {
-  bool any_checked = false;
   for (Preset& p : presets_) {
     p.offered = uses(p.path, c);
     p.check->setVisible(p.offered);
@@ -202,11 +201,17 @@ void StudyPanel::fillPresets(const Case& c) {
       p.values->setText(default_values(p.path, c));
       p.values->setCursorPosition(0);
     }
-    any_checked |= p.check->isChecked();
   }
-  // A first study is a resolution series.
-  if (!any_checked && !presets_.empty() && presets_.front().offered && !controller_->isBusy())
+  // A first study is a resolution series; afterwards the user's choice stays.
+  if (!defaults_applied_ && !presets_.empty() && presets_.front().offered) {
     presets_.front().check->setChecked(true);
+    defaults_applied_ = true;
+  }
+}
+
+void StudyPanel::setBlocked(const QString& reason) {
+  blocked_ = reason;
+  updateButtons();
 }
 
 QCheckBox* StudyPanel::presetCheck(const QString& path) const {
@@ -240,6 +245,7 @@ std::vector<study::Variation> StudyPanel::variations() const {
 bool StudyPanel::startStudy(QString* error) {
   QString msg;
   try {
+    if (!blocked_.isEmpty()) throw std::runtime_error(blocked_.toStdString());
     const std::vector<study::Variation> vars = variations();
     if (controller_->start(case_, vars, timeout_->value(), &msg)) {
       study_case_ = case_;
@@ -270,7 +276,9 @@ void StudyPanel::showError(const QString& text) {
 
 void StudyPanel::updateButtons() {
   const bool busy = controller_->isBusy();
-  start_->setEnabled(!busy);
+  start_->setEnabled(!busy && blocked_.isEmpty());
+  start_->setToolTip(blocked_.isEmpty() ? tr("Run every combination of the varied values")
+                                        : tr("Cannot start: %1").arg(blocked_));
   stop_->setEnabled(busy);
   export_->setEnabled(!busy && !controller_->study().rows.empty());
   for (const Preset& p : presets_) {
@@ -287,6 +295,7 @@ void StudyPanel::onStarted(int count) {
   rebuildTable();
   rebuildPlot();
   updateButtons();
+  emit studyStarted();
 }
 
 void StudyPanel::onRunStarted(int index, int count, const QString& what) {

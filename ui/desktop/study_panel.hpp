@@ -44,6 +44,9 @@ class StudyPanel : public QWidget {
   // Start with the current controls; false with the message shown (and in `error`).
   bool startStudy(QString* error = nullptr);
   void stopStudy();
+  // Non-empty: Start is disabled for this reason (e.g. a run in the main window would distort
+  // the measured wall times).
+  void setBlocked(const QString& reason);
   // Writes study.csv, study.md (core writers), study.png (the diagram) and case.json to `dir`,
   // each through a temporary file and a rename. Returns the number of files, 0 with `error`.
   int exportTo(const QString& dir, QString* error);
@@ -54,6 +57,7 @@ class StudyPanel : public QWidget {
   QLabel* message() const { return message_; }
 
  signals:
+  void studyStarted();
   void studyFinished();
 
  private:
@@ -81,6 +85,8 @@ class StudyPanel : public QWidget {
   StudyController* controller_;
   Case case_;
   Case study_case_;  // the case of the last study started
+  QString blocked_;
+  bool defaults_applied_ = false;
   std::vector<Preset> presets_;
   QPlainTextEdit* extra_ = nullptr;
   QDoubleSpinBox* timeout_ = nullptr;
