@@ -129,6 +129,8 @@ class TestGuiStudy : public QObject {
     QVERIFY2(error.contains("2") && error.contains("4"), qPrintable(error));  // allowed 2..4
     QVERIFY(p->message()->isVisibleTo(p));
     QVERIFY(p->presetValues("discretisation.mls_order")->styleSheet().contains("background"));
+    qInfo("message: %s", qPrintable(error));
+    QVERIFY(p->grab().save(QDir(out_dir()).filePath("gui_study_error.png")));
     choose(p, {});
     p->extraVariations()->setPlainText("discretisation.spacnig=0.1,0.05");
     QVERIFY(!p->startStudy(&error));
