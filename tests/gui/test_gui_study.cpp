@@ -126,8 +126,9 @@ class TestGuiStudy : public QObject {
     choose(p, {{"discretisation.mls_order", "2,7"}});
     QVERIFY(!p->startStudy(&error));
     QVERIFY2(error.contains("discretisation.mls_order") && error.contains("7"), qPrintable(error));
-    QVERIFY2(error.contains("2") && error.contains("4"), qPrintable(error));  // allowed 2..4
+    QVERIFY2(error.contains("must be") && error.contains("4"), qPrintable(error));  // allowed
     QVERIFY(p->message()->isVisibleTo(p));
+    QVERIFY(p->message()->text().contains("discretisation.mls_order=7"));
     QVERIFY(p->presetValues("discretisation.mls_order")->styleSheet().contains("background"));
     qInfo("message: %s", qPrintable(error));
     QVERIFY(p->grab().save(QDir(out_dir()).filePath("gui_study_error.png")));

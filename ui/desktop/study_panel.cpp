@@ -144,9 +144,9 @@ QWidget* StudyPanel::createControls() {
   connect(export_, &QPushButton::clicked, this, &StudyPanel::chooseExportFolder);
 
   progress_ = new QProgressBar(box);
-  progress_->setFormat(tr("%v of %m runs"));
   progress_->setRange(0, 1);
   progress_->setValue(0);
+  progress_->setFormat(tr("no study run yet"));
   v->addWidget(progress_);
   status_ = new QLabel(
       tr("Each run is a separate shellsph process; wall time and memory are its own."), box);
@@ -267,7 +267,10 @@ void StudyPanel::stopStudy() {
 }
 
 void StudyPanel::showError(const QString& text) {
-  message_->setText(text);
+  // The core words its plan errors for the command line ("--vary PATH=VALUE: ...").
+  QString shown = text;
+  if (shown.startsWith("--vary ")) shown = tr("Vary ") + shown.mid(7);
+  message_->setText(shown);
   message_->setVisible(!text.isEmpty());
   const QString bad = path_in_message(text);
   for (const Preset& p : presets_)
@@ -289,6 +292,7 @@ void StudyPanel::updateButtons() {
 }
 
 void StudyPanel::onStarted(int count) {
+  progress_->setFormat(tr("%v of %m runs"));
   progress_->setRange(0, count);
   progress_->setValue(0);
   status_->setText(tr("Starting %1 runs...").arg(count));
