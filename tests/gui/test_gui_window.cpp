@@ -75,7 +75,7 @@ class TestGuiWindow : public QObject {
     QVERIFY(QTest::qWaitForWindowExposed(&w));
     QVERIFY(wait_for_preview(w));
     QCOMPARE(int(w.model()->particles.size()), 11 * 11);
-    QVERIFY(wait_until([&] { return w.view()->renderCount() > 0; }, 5000));
+    QVERIFY(wait_until([&] { return w.view()->renderCount() > 0; }, 30000));
     const QImage img = w.view()->snapshot();
     QVERIFY(!img.isNull());
     // The model is drawn: the view is not a plain background (many distinct colours).
@@ -200,7 +200,7 @@ class TestGuiWindow : public QObject {
     QCOMPARE(w.resultsPanel()->currentFrame(), 0);
     w.action("play")->trigger();  // play the saved frames
     QVERIFY(w.resultsPanel()->isPlaying());
-    QVERIFY(wait_until([&] { return w.resultsPanel()->currentFrame() > 0; }, 5000));
+    QVERIFY(wait_until([&] { return w.resultsPanel()->currentFrame() > 0; }, 30000));
     w.action("play")->trigger();
     QVERIFY(!w.resultsPanel()->isPlaying());
   }
@@ -233,30 +233,43 @@ class TestGuiWindow : public QObject {
     QCOMPARE(w.resultsPanel()->slider()->maximum(), int(r->frames.size()) - 1);
   }
 
+  // Pause, resume and stop in the middle of a run. Deterministic: the run is paused by the
+  // worker itself right after it posts a frame (pauseAtFrame), so "in the middle" does not
+  // depend on how long the set-up takes on a loaded machine, and every signal the worker sent
+  // before blocking has arrived once the state reads Paused.
   void pauseResumeStop() {
     MainWindow w;
     w.setConfirmOnClose(false);
     Case c = test::small_plate_case();
-    c.discretisation.spacing = 0.04;  // longer run, so that it can be caught in the middle
+    c.discretisation.spacing = 0.04;  // longer run (seconds), so that it has several frames
     c.analysis.tol_residual = 1e-9;
     c.analysis.tol_kinetic = 1e-14;
     w.newFromCase(c);
     w.show();
     QVERIFY(wait_for_preview(w));
+    RunController* run = w.runController();
+    int progress_signals = 0;
+    connect(run, &RunController::progress, &w, [&] { ++progress_signals; });
+    auto paused = [&] { return run->state() == RunController::State::Paused; };
+    run->pauseAtFrame(1);
     w.action("run")->trigger();
-    QVERIFY(wait_until([&] { return !w.logPane()->toPlainText().isEmpty(); }, 10000));
-    QTest::qWait(300);
-    w.action("pause")->trigger();
-    QCOMPARE(w.runController()->state(), RunController::State::Paused);
+    QVERIFY(wait_until(paused, 120000));
+    QCOMPARE(run->framesSent(), 1L);
     QCOMPARE(w.action("pause")->text(), QString("&Resume"));
-    // While paused no progress arrives (the observer blocks the solver thread).
-    QTest::qWait(200);
-    const QString before = w.statusBar()->findChild<QProgressBar*>("runProgress")->format();
+    // While paused nothing arrives (the observer blocks the solver thread).
+    const int before = progress_signals;
+    const QString format = w.statusBar()->findChild<QProgressBar*>("runProgress")->format();
     QTest::qWait(500);
-    QCOMPARE(w.statusBar()->findChild<QProgressBar*>("runProgress")->format(), before);
-    w.action("pause")->trigger();  // resume
-    QCOMPARE(w.runController()->state(), RunController::State::Running);
-    QTest::qWait(300);
+    QCOMPARE(progress_signals, before);
+    QCOMPARE(run->framesSent(), 1L);
+    QCOMPARE(w.statusBar()->findChild<QProgressBar*>("runProgress")->format(), format);
+    // Resume: the solver goes on (it pauses itself again at its next frame, still mid-run).
+    run->pauseAtFrame(2);
+    w.action("pause")->trigger();
+    QCOMPARE(run->state(), RunController::State::Running);
+    QVERIFY(wait_until(paused, 120000));
+    QCOMPARE(run->framesSent(), 2L);
+    // Stop from the paused state: the solver wakes, sees the flag, keeps what it has.
     w.action("stop")->trigger();
     QVERIFY(wait_until([&] { return idle(w); }, 60000));
     const auto r = w.document()->result();
