@@ -22,6 +22,8 @@
 #include "ui/desktop/preview_builder.hpp"
 #include "ui/desktop/property_editor.hpp"
 #include "ui/desktop/results_panel.hpp"
+#include "ui/desktop/study_controller.hpp"
+#include "ui/desktop/study_panel.hpp"
 #include "ui/desktop/vtk_view_widget.hpp"
 
 namespace shellsph::desktop {
@@ -295,6 +297,18 @@ void MainWindow::createDocks() {
   splitDockWidget(plot_dock, log_dock, Qt::Horizontal);
   resizeDocks({plot_dock, log_dock}, {900, 450}, Qt::Horizontal);
   resizeDocks({plot_dock}, {300}, Qt::Vertical);
+
+  // Study (error against run time): a tab next to the plots, only for cases with references.
+  study_ = new StudyPanel(this);
+  study_->setObjectName("studyPanel");
+  study_dock_ = dock(tr("Study"), "studyDock", study_, Qt::BottomDockWidgetArea);
+  tabifyDockWidget(plot_dock, study_dock_);
+  study_dock_->hide();
+  study_dock_->toggleViewAction()->setVisible(false);
+  // One measurement at a time: a study and a run in this window would share the CPU and
+  // distort the study's wall times.
+  connect(study_, &StudyPanel::studyStarted, this, [this] { updateActions(); });
+  connect(study_, &StudyPanel::studyFinished, this, [this] { updateActions(); });
 }
 
 void MainWindow::createStatusBar() {
@@ -322,9 +336,13 @@ void MainWindow::updateTitle() {
 void MainWindow::updateActions() {
   const auto s = run_->state();
   const bool idle = s == RunController::State::Idle;
-  action("run")->setEnabled(idle && model_ && validation_error_.isEmpty());
-  action("run")->setToolTip(
-      validation_error_.isEmpty() ? tr("Run (F5)") : tr("Cannot run: %1").arg(validation_error_));
+  const bool studying = study_ && study_->controller()->isBusy();
+  action("run")->setEnabled(idle && model_ && validation_error_.isEmpty() && !studying);
+  action("run")->setToolTip(!validation_error_.isEmpty()
+                                ? tr("Cannot run: %1").arg(validation_error_)
+                            : studying ? tr("Cannot run while a study is running (Study panel)")
+                                       : tr("Run (F5)"));
+  if (study_) study_->setBlocked(idle ? QString() : tr("a run is in progress in this window"));
   action("pause")->setEnabled(s == RunController::State::Running ||
                               s == RunController::State::Paused);
   action("pause")->setText(s == RunController::State::Paused ? tr("&Resume") : tr("&Pause"));
