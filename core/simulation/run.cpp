@@ -266,7 +266,10 @@ class Driver {
         }
         break;
       }
-      if (n % 1000 == 0) last_good_ = solver_.snapshot();
+      if (n >= next_good_) {  // at steps 10, 20, 40, ... then every 1000: early failures keep one too
+        last_good_ = solver_.snapshot();
+        next_good_ = n + std::clamp<long>(n, check, 1000);
+      }
       if (n % (check * std::max<long>(1, n / 20000)) == 0) {
         r_.convergence.push_back({n, res, kr});
         r_.energies.push_back(energy());
@@ -350,6 +353,7 @@ class Driver {
   Solver solver_;
   RunResult r_;
   Frame last_good_;  // static runs: a recent finite state, kept if the run fails
+  long next_good_ = 0;
   std::vector<std::vector<std::vector<Vec3>>> line_values_;  // [line][frame][sample]
   double dt_ = 0, peak_ = 0, last_progress_ = -1, last_live_ = 0;
 };
