@@ -74,10 +74,9 @@ void FieldConstraints::factorise() {
 }
 
 void FieldConstraints::project(std::vector<Vec3>& a, bool velocities, std::vector<double>* multipliers) const {
-  std::vector<double> target(rows.size(), 0.0);
-  if (velocities)
-    for (std::size_t r = 0; r < rows.size(); ++r) target[r] = rows[r].velocity;
-  project_to(a, target, multipliers);
+  target_.resize(rows.size());  // scratch member: no allocation per step
+  for (std::size_t r = 0; r < rows.size(); ++r) target_[r] = velocities ? rows[r].velocity : 0.0;
+  project_to(a, target_, multipliers);
 }
 
 void FieldConstraints::project_to(std::vector<Vec3>& a, const std::vector<double>& target,

@@ -71,6 +71,7 @@ class FieldConstraints {
   Eigen::SparseMatrix<double> S_;  // lower triangle
   std::shared_ptr<Eigen::SimplicialLDLT<Eigen::SparseMatrix<double>>> solver_;
   mutable Eigen::VectorXd rhs_, mu_;
+  mutable std::vector<double> target_;
 };
 
 }  // namespace shellsph::boundary
