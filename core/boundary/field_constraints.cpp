@@ -36,7 +36,7 @@ void FieldConstraints::update_rotations(const std::vector<Vec3>& directors) {
 // Pairs of rows sharing a particle j give S_rs = sum_j coef_rj . coef_sj / m_j (r >= s).
 void FieldConstraints::build_pattern(std::size_t particles) {
   const int nr = static_cast<int>(rows.size());
-  rhs_.resize(nr), mu_.resize(nr);
+  rhs_.resize(nr), mu_.resize(nr), sol_.resize(nr);
   pairs_.clear(), entry_value_.clear();
   if (nr == 0) return;
   std::vector<std::vector<std::pair<int, int>>> by_particle(particles);  // (row, slot)
@@ -50,13 +50,37 @@ void FieldConstraints::build_pattern(std::size_t particles) {
         auto it = entry_of.emplace(std::make_pair(r, s), static_cast<int>(entry_of.size())).first;
         pairs_.push_back({it->second, kr, ks, static_cast<int>(j)});
       }
+  // Fill-reducing order of the full symmetric pattern, then S stored upper and reordered.
   std::vector<Eigen::Triplet<double>> t;
-  for (auto& [rs, e] : entry_of) t.emplace_back(rs.first, rs.second, 1.0);
+  for (auto& [rs, e] : entry_of) {
+    t.emplace_back(rs.first, rs.second, 1.0);
+    if (rs.first != rs.second) t.emplace_back(rs.second, rs.first, 1.0);
+  }
+  Eigen::SparseMatrix<double> full(nr, nr);
+  full.setFromTriplets(t.begin(), t.end());
+  Eigen::PermutationMatrix<Eigen::Dynamic, Eigen::Dynamic, int> inverse;
+  Eigen::AMDOrdering<int>()(full, inverse);  // Eigen's orderings return the inverse permutation
+  order_.resize(nr);
+  for (int r = 0; r < nr; ++r) order_[r] = r;
+  if (inverse.size() == nr) {
+    const Eigen::PermutationMatrix<Eigen::Dynamic, Eigen::Dynamic, int> forward = inverse.inverse();
+    for (int r = 0; r < nr; ++r) order_[r] = forward.indices()[r];
+  }
+  auto slot = [this](int r, int s) {
+    const int a = order_[r], b = order_[s];
+    return std::make_pair(std::min(a, b), std::max(a, b));
+  };
+  t.clear();
+  for (auto& [rs, e] : entry_of) t.emplace_back(slot(rs.first, rs.second).first, slot(rs.first, rs.second).second, 1.0);
   S_.resize(nr, nr);
   S_.setFromTriplets(t.begin(), t.end());
+  S_.makeCompressed();
   entry_value_.assign(entry_of.size(), 0);
-  for (auto& [rs, e] : entry_of) entry_value_[e] = static_cast<int>(&S_.coeffRef(rs.first, rs.second) - S_.valuePtr());
-  solver_ = std::make_shared<Eigen::SimplicialLDLT<Eigen::SparseMatrix<double>>>();
+  for (auto& [rs, e] : entry_of) {
+    const auto [i, j] = slot(rs.first, rs.second);
+    entry_value_[e] = static_cast<int>(&S_.coeffRef(i, j) - S_.valuePtr());
+  }
+  solver_ = std::make_shared<PreorderedLDLT>();
   solver_->analyzePattern(S_);
 }
 
@@ -64,13 +88,12 @@ void FieldConstraints::factorise() {
   if (rows.empty()) return;
   std::fill(S_.valuePtr(), S_.valuePtr() + S_.nonZeros(), 0.0);
   for (const Pair& p : pairs_) S_.valuePtr()[entry_value_[p.entry]] += dot(coef[p.kr], coef[p.ks]) * inv_mass_[p.j];
-  solver_->factorize(S_);
-  bool ok = solver_->info() == Eigen::Success;
-  if (ok) {  // a zero or negative pivot means dependent rows
-    const Eigen::VectorXd D = solver_->vectorD();
-    ok = D.minCoeff() > 1e-12 * std::max(D.maxCoeff(), 1e-300);
-  }
-  require(ok, "supports", "the supports are contradictory or redundant on the MLS field (singular constraint matrix)");
+  solver_->refactor(S_);
+  // A zero or negative pivot means dependent rows.
+  const bool ok = solver_->info() == Eigen::Success &&
+                  solver_->min_pivot() > 1e-12 * std::max(solver_->max_pivot(), 1e-300);
+  if (!ok)  // (no message string is built on the per-step path)
+    require(false, "supports", "the supports are contradictory or redundant on the MLS field (singular constraint matrix)");
 }
 
 void FieldConstraints::project(std::vector<Vec3>& a, bool velocities, std::vector<double>* multipliers) const {
@@ -86,9 +109,10 @@ void FieldConstraints::project_to(std::vector<Vec3>& a, const std::vector<double
   for (int r = 0; r < nr; ++r) {
     double c = 0;
     for (int k = support.offset[r]; k < support.offset[r + 1]; ++k) c += dot(coef[k], a[support.index[k]]);
-    rhs_[r] = c - target[r];
+    rhs_[order_[r]] = c - target[r];
   }
-  mu_ = solver_->solve(rhs_);
+  sol_ = solver_->solve(rhs_);  // into the sized scratch vector: no allocation
+  for (int r = 0; r < nr; ++r) mu_[r] = sol_[order_[r]];
   for (int r = 0; r < nr; ++r)
     for (int k = support.offset[r]; k < support.offset[r + 1]; ++k) {
       const int j = support.index[k];

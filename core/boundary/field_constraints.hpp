@@ -23,6 +23,16 @@
 
 namespace shellsph::boundary {
 
+// LDL^T of C M^-1 C^T on a matrix already in a fill-reducing (AMD) order, upper triangle:
+// refactorising the same pattern allocates nothing (nonlinear runs do it every step).
+class PreorderedLDLT
+    : public Eigen::SimplicialLDLT<Eigen::SparseMatrix<double>, Eigen::Upper, Eigen::NaturalOrdering<int>> {
+ public:
+  void refactor(const Eigen::SparseMatrix<double>& a) { this->template factorize_preordered<true>(a); }
+  double min_pivot() const { return this->m_diag.minCoeff(); }
+  double max_pivot() const { return this->m_diag.maxCoeff(); }
+};
+
 struct FieldRow {
   int particle;
   Vec3 dir;          // unit constrained direction (global): e for translations, f for rotations
@@ -68,9 +78,10 @@ class FieldConstraints {
   std::vector<double> inv_mass_;
   std::vector<Pair> pairs_;
   std::vector<int> entry_value_;  // position of each entry in S's value array
-  Eigen::SparseMatrix<double> S_;  // lower triangle
-  std::shared_ptr<Eigen::SimplicialLDLT<Eigen::SparseMatrix<double>>> solver_;
-  mutable Eigen::VectorXd rhs_, mu_;
+  std::vector<int> order_;         // row r sits at order_[r] in S (AMD order)
+  Eigen::SparseMatrix<double> S_;  // upper triangle, rows and columns in AMD order
+  std::shared_ptr<PreorderedLDLT> solver_;
+  mutable Eigen::VectorXd rhs_, mu_, sol_;
   mutable std::vector<double> target_;
 };
 
