@@ -27,8 +27,9 @@ struct Constraints {
   // Rotations: rows (edge particle, direction f = e x n for each constrained rotation axis e)
   // on the interpolated director; prepare() fills support/shape and finalises.
   FieldConstraints rotation_field;
-  // Nodal descriptions of the same supports (projectors onto the free directions at each edge
-  // particle), for estimates and tests; the dynamics use the field constraints.
+  // Nodal description of the same supports (projectors onto the free directions at each edge
+  // particle): what each support type constrains, checked by the tests; the dynamics, the
+  // implicit solver and the stable-step estimate use the field constraints.
   std::vector<Mat3> free_t;     // free translation directions
   std::vector<Mat3> free_r;     // free rotation directions (reference frame)
   // The 5-DOF shell has no drilling rotation: the part of w perpendicular to the director d.

@@ -71,15 +71,17 @@ void FieldConstraints::build_pattern(std::size_t particles) {
     return std::make_pair(std::min(a, b), std::max(a, b));
   };
   t.clear();
-  for (auto& [rs, e] : entry_of) t.emplace_back(slot(rs.first, rs.second).first, slot(rs.first, rs.second).second, 1.0);
+  std::vector<std::pair<int, int>> where(entry_of.size());
+  for (auto& [rs, e] : entry_of) {
+    where[e] = slot(rs.first, rs.second);
+    t.emplace_back(where[e].first, where[e].second, 1.0);
+  }
   S_.resize(nr, nr);
   S_.setFromTriplets(t.begin(), t.end());
   S_.makeCompressed();
-  entry_value_.assign(entry_of.size(), 0);
-  for (auto& [rs, e] : entry_of) {
-    const auto [i, j] = slot(rs.first, rs.second);
-    entry_value_[e] = static_cast<int>(&S_.coeffRef(i, j) - S_.valuePtr());
-  }
+  entry_value_.resize(where.size());
+  for (std::size_t e = 0; e < where.size(); ++e)
+    entry_value_[e] = static_cast<int>(&S_.coeffRef(where[e].first, where[e].second) - S_.valuePtr());
   solver_ = std::make_shared<PreorderedLDLT>();
   solver_->analyzePattern(S_);
 }
@@ -139,16 +141,6 @@ void FieldConstraints::forces(const std::vector<double>& lambda, std::vector<Vec
   for (std::size_t r = 0; r < rows.size(); ++r)
     for (int k = support.offset[r]; k < support.offset[r + 1]; ++k)
       f[support.index[k]] = f[support.index[k]] + lambda[r] * coef[k];
-}
-
-double FieldConstraints::violation(const std::vector<Vec3>& a, bool velocities) const {
-  double worst = 0;
-  for (std::size_t r = 0; r < rows.size(); ++r) {
-    double c = 0;
-    for (int k = support.offset[r]; k < support.offset[r + 1]; ++k) c += dot(coef[k], a[support.index[k]]);
-    worst = std::max(worst, std::abs(c - (velocities ? rows[r].velocity : 0.0)));
-  }
-  return worst;
 }
 
 }  // namespace shellsph::boundary

@@ -65,8 +65,6 @@ class FieldConstraints {
   void rotation_drift(const std::vector<Vec3>& w, const std::vector<Vec3>& directors, std::vector<double>& out) const;
   // Constraint force on each particle, C^T lambda (N).
   void forces(const std::vector<double>& lambda, std::vector<Vec3>& f) const;
-  // Largest |C a - target| over the rows (m/s or rad/s): how well the constraint holds.
-  double violation(const std::vector<Vec3>& a, bool velocities) const;
   bool empty() const { return rows.empty(); }
 
  private:

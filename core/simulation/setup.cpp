@@ -250,8 +250,7 @@ StableStep stable_step(const Setup& s) {
   double lambda = 0;
   for (int it = 0; it < 80; ++it) {
     double mm = 0;
-    for (std::size_t a = 0; a < n; ++a) {
-      th[a] = th[a] - dot(th[a], P.normal[a]) * P.normal[a];
+    for (std::size_t a = 0; a < n; ++a) {  // th is perpendicular to n here (constrain())
       dd[a] = cross(th[a], P.normal[a]);
       mm += s.mass[a] * dot(u[a], u[a]) + s.inertia[a] * dot(th[a], th[a]);
     }

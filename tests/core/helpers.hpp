@@ -60,6 +60,21 @@ inline Case clamped_plate(Portion portion, int count, double a, double d, double
   return c;
 }
 
+// The benchmark spherical cap (benchmarks.md section 3) as a quarter model: symmetry planes,
+// the rim supported as given, the 4.1369 MPa pressure (following the normal when asked);
+// discretisation and analysis are the caller's.
+inline Case benchmark_cap(shellsph::SupportType rim, bool follower = false) {
+  Case c;
+  c.geometry.type = GeometryType::SphericalCap, c.geometry.portion = Portion::Quarter;
+  c.geometry.radius = 0.56566, c.geometry.half_angle_deg = 26.67, c.geometry.thickness = 0.010414;
+  c.material = {7.2395e10, 0.3, 2618.3, 5.0 / 6};
+  c.supports = {{"sym_x", shellsph::SupportType::Symmetry}, {"sym_y", shellsph::SupportType::Symmetry}, {"rim", rim}};
+  shellsph::LoadSpec p;
+  p.type = shellsph::LoadType::Pressure, p.magnitude = 4.1369e6, p.follower = follower;
+  c.loads = {p};
+  return c;
+}
+
 inline Vec3 mat_vec(const Mat3& M, const Vec3& v) { return shellsph::boundary::mat_vec(M, v); }
 
 // Deterministic unit vector from a seed (for "arbitrary" rotation axes).

@@ -34,15 +34,8 @@ using namespace shellsph;
 namespace {
 
 Case cap(SupportType rim, double spacing) {
-  Case c;
-  c.geometry.type = GeometryType::SphericalCap, c.geometry.portion = Portion::Quarter;
-  c.geometry.radius = 0.56566, c.geometry.half_angle_deg = 26.67, c.geometry.thickness = 0.010414;
-  c.material = {7.2395e10, 0.3, 2618.3, 5.0 / 6};
+  Case c = testing::benchmark_cap(rim);
   c.discretisation.spacing = spacing;
-  c.supports = {{"rim", rim}, {"sym_x", SupportType::Symmetry}, {"sym_y", SupportType::Symmetry}};
-  LoadSpec p;
-  p.type = LoadType::Pressure, p.magnitude = 4.1369e6;
-  c.loads = {p};
   c.analysis.nonlinear = false, c.analysis.static_method = StaticMethod::Implicit;
   const double apex_z = c.geometry.radius * (1 - std::cos(26.67 * M_PI / 180));
   c.outputs.probes = {{"apex", {0, 0, apex_z}}};

@@ -20,6 +20,7 @@
 #include <random>
 
 #include "core/simulation/solver.hpp"
+#include "tests/core/helpers.hpp"
 #include "tests/solver/reference_kernel.hpp"
 
 using namespace shellsph;
@@ -27,15 +28,8 @@ using namespace shellsph;
 namespace {
 
 Case cap(bool nonlinear) {
-  Case c;
-  c.geometry.type = GeometryType::SphericalCap, c.geometry.portion = Portion::Quarter;
-  c.geometry.radius = 0.56566, c.geometry.half_angle_deg = 26.67, c.geometry.thickness = 0.010414;
-  c.material = {7.2395e10, 0.3, 2618.3, 5.0 / 6};
+  Case c = ::testing::benchmark_cap(SupportType::Clamped, nonlinear);
   c.discretisation.count_u = 9, c.discretisation.count_v = 9;
-  c.supports = {{"sym_x", SupportType::Symmetry}, {"sym_y", SupportType::Symmetry}, {"rim", SupportType::Clamped}};
-  LoadSpec p;
-  p.type = LoadType::Pressure, p.magnitude = 4.1369e6, p.follower = nonlinear;
-  c.loads = {p};
   c.analysis.type = AnalysisType::Dynamic, c.analysis.end_time = 1e-3, c.analysis.nonlinear = nonlinear;
   return c;
 }
@@ -48,7 +42,7 @@ Diff compare(shell::Kernel& k, shell::Kinematics kin, const std::vector<Vec3>& x
              double pf, double px) {
   shell::Forces now;
   k.compute(kin, x, d, pf, px, now);
-  const shell::Forces ref = testing::reference_forces(k.tables(), k.particles(), kin, x, d, pf, px);
+  const shell::Forces ref = shellsph::testing::reference_forces(k.tables(), k.particles(), kin, x, d, pf, px);
   Diff m;
   for (std::size_t a = 0; a < k.particles(); ++a) {
     m.f = std::max(m.f, norm(now.f[a] - ref.f[a]));

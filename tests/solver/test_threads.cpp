@@ -13,21 +13,15 @@
 
 #include "core/simulation/simulation.hpp"
 #include "core/simulation/solver.hpp"
+#include "tests/core/helpers.hpp"
 
 using namespace shellsph;
 
 namespace {
 
 Case small_cap(bool nonlinear) {
-  Case c;
-  c.geometry.type = GeometryType::SphericalCap, c.geometry.portion = Portion::Quarter;
-  c.geometry.radius = 0.56566, c.geometry.half_angle_deg = 26.67, c.geometry.thickness = 0.010414;
-  c.material = {7.2395e10, 0.3, 2618.3, 5.0 / 6};
+  Case c = ::testing::benchmark_cap(SupportType::Clamped, nonlinear);
   c.discretisation.count_u = 8, c.discretisation.count_v = 8;
-  c.supports = {{"sym_x", SupportType::Symmetry}, {"sym_y", SupportType::Symmetry}, {"rim", SupportType::Clamped}};
-  LoadSpec p;
-  p.type = LoadType::Pressure, p.magnitude = 4.1369e6, p.follower = nonlinear;
-  c.loads = {p};
   c.analysis.type = AnalysisType::Dynamic, c.analysis.end_time = 1e-4, c.analysis.nonlinear = nonlinear;
   c.outputs.probes = {{"apex", {0, 0, 0.06}}};
   return c;
