@@ -14,6 +14,16 @@ packages=(
   libgl1-mesa-dri fonts-dejavu-core
   # tests: X virtual framebuffer for GL tests, benchmarks
   xvfb xauth libbenchmark-dev
+  # sparse direct solver (issue 15)
+  # -
+  # surface meshes and CAD (issue 14)
+  # -
+  # animation export (issue 16)
+  # -
+  # Slurm cluster for the study executor test (issue 17)
+  # -
+  # sanitizers and fuzzing (issue 19)
+  # -
 )
 
 # One dpkg-query for all: a package dpkg has never heard of prints no line and counts as missing.
