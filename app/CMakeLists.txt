@@ -9,7 +9,7 @@ endif()
 
 add_executable(shellsph ${APP_SOURCES})
 # ENABLE_EXPORTS: the OSMesa GLX stand-ins (glXGetProcAddressARB, ...) linked in from ui/scene
-# must be visible to GLEW, which looks them up dynamically (see shared/rendering.md).
+# must be visible to GLEW, which looks them up dynamically (see docs/rendering.md).
 set_target_properties(shellsph PROPERTIES
   ENABLE_EXPORTS ON
   RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR})

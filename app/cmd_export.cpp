@@ -1,6 +1,6 @@
 // `shellsph export PROJECT [--vtu DIR] [--csv FILE]`: a ParaView time series (.pvd + one .vtu
 // per saved frame) and/or one CSV table of the probe histories, line profiles and reaction
-// histories (formats documented in core/io/export.hpp and the README).
+// histories (formats documented in core/io/export.hpp and docs/user-guide.md).
 #include <cstdio>
 #include <string>
 

@@ -19,7 +19,7 @@ int cmd_gui(int argc, char** argv) {
         "project file).\n");
     return kExitOk;
   }
-  desktop::set_default_surface_format();  // before the QApplication (see shared/rendering.md)
+  desktop::set_default_surface_format();  // before the QApplication (see docs/rendering.md)
   QApplication app(argc, argv);
   QApplication::setOrganizationName("ShellSPH");
   QApplication::setApplicationName("ShellSPH");

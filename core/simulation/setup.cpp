@@ -58,7 +58,7 @@ void validate_numerics(const Case& c) {
 
 // Rotary inertia scale: the transverse-shear rotation mode of a particle has
 // omega^2 ~ 12 k G / (rho d^2) against the membrane limit (2 c / h)^2. Scaling I0 by
-// 1 + that ratio keeps the stable step membrane-governed (method.md sec. 4).
+// 1 + that ratio keeps the stable step membrane-governed (docs/method.md sec. 4).
 double automatic_rotary_scale(const Case& c, double h) {
   const auto& m = c.material;
   const double d = c.geometry.thickness;

@@ -1,7 +1,7 @@
 // One explicit Newmark step (internal forces at the stress points, external forces, supports,
 // update) of the clamped square plate of the shipped cases/clamped_plate.json as a full
 // n x n-particle model (all four edges clamped, 4 (n-1)^2 Gauss stress points): the figure quoted
-// in README "Performance" as particle-steps per second. Threads: OMP_NUM_THREADS.
+// in docs/performance.md as particle-steps per second. Threads: OMP_NUM_THREADS.
 //   Step/K/n   K = 0 linear (small-displacement) kinematics, K = 1 geometrically nonlinear
 //              (total Lagrangian) with the Rodrigues update; n = 26, 51 (the paper's a/50), 101
 // The state is a deflected plate (the load acts during the timed steps), so the nonlinear
@@ -97,7 +97,7 @@ BENCHMARK(Step)
 //   Stream/1/n  what the current kernel reads and writes (Kernel::streamed_bytes) plus the
 //               same particle state
 // Step time / Stream time is the factor by which the step is slower than merely streaming its
-// data (README "Performance").
+// data (docs/performance.md).
 double stream_bytes(const Setup& s, bool current) {
   const auto& T = s.kernel->tables();
   const double particles = s.disc.model.particles.size() * 240.0;

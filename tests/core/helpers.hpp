@@ -60,7 +60,7 @@ inline Case clamped_plate(Portion portion, int count, double a, double d, double
   return c;
 }
 
-// The benchmark spherical cap (benchmarks.md section 3) as a quarter model: symmetry planes,
+// The benchmark spherical cap (docs/benchmarks.md section 3) as a quarter model: symmetry planes,
 // the rim supported as given, the 4.1369 MPa pressure (following the normal when asked);
 // discretisation and analysis are the caller's.
 inline Case benchmark_cap(shellsph::SupportType rim, bool follower = false) {

@@ -208,7 +208,7 @@ void TestDynamics::deterministic() {
 }
 
 void TestDynamics::rotary_inertia_scaling_keeps_statics() {
-  // method.md sec. 4: scaling the rotary inertia (to lift the stable step of thin shells)
+  // docs/method.md sec. 4: scaling the rotary inertia (to lift the stable step of thin shells)
   // must not change static results: the equilibrium does not involve the inertia. Full clamped
   // plate (no symmetry edges), converged to tol_residual 1e-8: the centre deflection with the
   // automatic scale, with the scale off (1) and with 10 agree to 1e-6 (measured 6e-10; a

@@ -13,7 +13,7 @@
 // (nonlinear) of max |w|; tolerance 1e-9 of max |u|. Quarter vs full: not the same
 // discretisation (the quarter model's MLS supports end at the symmetry lines), so they agree
 // only to discretisation error: at 13 x 13 (full) / 7 x 7 (quarter), d/a = 0.05 they are
-// -0.42% and -0.11% off the Mindlin value k = 0.0013273 (benchmarks.md) and 0.32% apart; we
+// -0.42% and -0.11% off the Mindlin value k = 0.0013273 (docs/benchmarks.md) and 0.32% apart; we
 // require 1% between them and 1% from Mindlin for each.
 #include <QtTest>
 
@@ -31,7 +31,7 @@ double max_abs_u(const std::vector<Vec3>& u) {
   return m;
 }
 
-// Mindlin centre deflection of the clamped square plate (benchmarks.md, d/a = 0.05).
+// Mindlin centre deflection of the clamped square plate (docs/benchmarks.md, d/a = 0.05).
 double mindlin_centre(const Case& c, double q) {
   const double E = c.material.youngs_modulus, nu = c.material.poisson_ratio, d = c.geometry.thickness;
   const double D = E * d * d * d / (12 * (1 - nu * nu)), a = c.geometry.size_x;

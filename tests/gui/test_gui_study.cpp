@@ -152,7 +152,7 @@ class TestGuiStudy : public QObject {
   // measured. Plausibility of those numbers against the Mindlin reference (k = 0.0015046): on
   // the 5 x 5 quarter the error is a few per cent (-2.8 % measured on main, Dec 2026), so 5 %;
   // on 9 x 9 the case's own tolerance, 1 % (-0.12 % measured). Both methods stop at the same
-  // discrete equilibrium (README: equal to 0.01 %), so they must agree to 0.1 % of the value.
+  // discrete equilibrium (docs/method.md: equal to 0.01 %), so they must agree to 0.1 % of the value.
   // A wrong quantity, sign, unit or row order breaks these bounds.
   void studyFillsTableAndDiagram() {
     MainWindow w;
@@ -249,7 +249,7 @@ class TestGuiStudy : public QObject {
     QVERIFY2(w.openFile(kPlate, &error), qPrintable(error));
     w.show();
     StudyPanel* p = w.studyPanel();
-    // Velocity smoothing at these spacings: seconds to a minute per run (README).
+    // Velocity smoothing at these spacings: seconds to a minute per run (docs/performance.md).
     choose(p, {{"discretisation.spacing", "0.03125,0.025,0.02"},
                {"analysis.static_method", "velocity_smoothing"}});
     QSignalSpy run_started(p->controller(), &StudyController::runStarted);

@@ -380,7 +380,7 @@ class TestCaseJson : public QObject {
   }
 
   // The reference values copied into the cases agree with the reference curves copied beside
-  // them (two transcriptions of benchmarks.md checked against each other).
+  // them (two transcriptions of docs/benchmarks.md checked against each other).
   void shipped_references_agree_with_their_curves() {
     const Case cap = read_case(SHELLSPH_SOURCE_DIR "/cases/spherical_cap.json");
     const ReferenceCurve& h = cap.reference_curves.at(0);

@@ -1,6 +1,6 @@
 #pragma once
 // Helpers of the stability tests: the shipped cases with overrides, probe values, the plate
-// theory of benchmarks.md section 1, and checks that a result holds no non-finite number.
+// theory of docs/benchmarks.md section 1, and checks that a result holds no non-finite number.
 #include <cmath>
 #include <string>
 #include <vector>
@@ -41,7 +41,7 @@ inline double plate_k(const RunResult& r) {
   return std::abs(probe_u(r, "centre")[2]) * rigidity(c) / (q * a * a * a * a);
 }
 
-constexpr double kKirchhoff = 0.00126532;  // benchmarks.md section 1, clamped square plate
+constexpr double kKirchhoff = 0.00126532;  // docs/benchmarks.md section 1, clamped square plate
 
 inline bool finite(const Vec3& v) { return std::isfinite(v[0]) && std::isfinite(v[1]) && std::isfinite(v[2]); }
 

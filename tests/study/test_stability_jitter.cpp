@@ -2,7 +2,7 @@
 // spacing, fixed seed (discretisation.jitter_seed = 1), linear, implicit static (the exact
 // discrete equilibrium, so the numbers are the discretisation's, not an iteration's).
 //  - Clamped plate quarter (d/a = 0.1) against the Mindlin value, 9 x 9, 17 x 17, 26 x 26.
-//  - Scordelis-Lo roof quarter at 0.4 m and 0.3 m spacing against B and A (benchmarks.md).
+//  - Scordelis-Lo roof quarter at 0.4 m and 0.3 m spacing against B and A (docs/benchmarks.md).
 //
 // Before the fix the support radius of each stress point came from the edges of its jittered
 // cell, so the MLS field jumped from cell to cell and the plate converged to a wrong answer:

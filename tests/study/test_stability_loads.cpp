@@ -1,6 +1,6 @@
 // Very large loads and irregular or very coarse particle sets (issue 8).
 //  - Clamped plate d/a = 0.01, geometrically nonlinear, 9 x 9 particles on the quarter:
-//    q = 1 MPa against the computed TL reference w/d = 2.044 (benchmarks.md section 1);
+//    q = 1 MPa against the computed TL reference w/d = 2.044 (docs/benchmarks.md section 1);
 //    q = 16 MPa pushes it to w/d > 5, applied as a step and as a ramp: both converge to the same
 //    equilibrium (a conservative load has a unique one on this stiffening path), and w/d is
 //    checked against the one-term large-deflection law q = A x + B x^3 (x = w/d) with A from

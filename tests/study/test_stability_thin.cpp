@@ -7,7 +7,7 @@
 //    solver.hpp, kAutoShearAlpha.
 //  - Without stabilisation (alpha = 0) order 2 locks, visibly: k below half the theory
 //    (measured -59 % at 0.001, -99 % at 0.0001), and the run log warns of it. The test keeps
-//    that diagnosis honest: if it stops locking, the README "Stability" table must change.
+//    that diagnosis honest: if it stops locking, the "Stability" table of docs/validation.md must change.
 //  - Without stabilisation, MLS order 3 is locking-free at d/a = 0.001 (within 2 %; measured
 //    +0.7 %).
 #include <QtTest>
@@ -59,7 +59,7 @@ class TestStabilityThin : public QObject {
       const RunResult r = thin(d, 2, "0", "implicit");
       const double k = thin_k(r);
       QVERIFY(std::isfinite(k));
-      QVERIFY2(k < 0.5 * kKirchhoff, qPrintable(QString("d = %1, k = %2: locking gone? update README Stability").arg(d).arg(k)));
+      QVERIFY2(k < 0.5 * kKirchhoff, qPrintable(QString("d = %1, k = %2: locking gone? update docs/validation.md Stability").arg(d).arg(k)));
       QVERIFY2(warned_of_locking(r), d);
     }
   }

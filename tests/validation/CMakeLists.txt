@@ -1,4 +1,4 @@
-# Validation against the paper's four cases (benchmarks.md), on the shipped case files.
+# Validation against the paper's four cases (docs/benchmarks.md), on the shipped case files.
 # Default ctest: reduced resolutions (label `validation`, each program under ~20 s on one core).
 # With -DSHELLSPH_FULL_VALIDATION=ON the same programs are also registered at the paper's
 # resolutions (SHELLSPH_VALIDATION=full, label `full`, minutes each): run them one at a time

@@ -1,4 +1,4 @@
-// Validation: clamped spherical cap under a step pressure (benchmarks.md section 3), the shipped
+// Validation: clamped spherical cap under a step pressure (docs/benchmarks.md section 3), the shipped
 // cases/spherical_cap.json (nonlinear, follower pressure) and spherical_cap_linear.json, quarter
 // models, explicit dynamics 0-1 ms. Probe `apex`; the cases' references are the extrema of the
 // computed apex histories (nonlinear TL: 1st min -0.0535 in at 171 us, 2nd min -0.0948 in at

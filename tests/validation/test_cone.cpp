@@ -1,4 +1,4 @@
-// Validation: truncated conical shell turned inside out (benchmarks.md section 4), the shipped
+// Validation: truncated conical shell turned inside out (docs/benchmarks.md section 4), the shipped
 // cases/conical_shell_inversion.json: bottom clamped, top edge driven down at 10 m/s (radially
 // free) to 5.1 ms, geometrically nonlinear. Probe `top`; reaction history on the edge `top`.
 //

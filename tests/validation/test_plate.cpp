@@ -1,4 +1,4 @@
-// Validation: clamped square plate under uniform pressure (benchmarks.md section 1), the shipped
+// Validation: clamped square plate under uniform pressure (docs/benchmarks.md section 1), the shipped
 // cases/clamped_plate.json (quarter model, Gauss 2x2 stress points, kinetic damping) with the
 // thickness, load, kinematics and resolution overridden. Probe `centre`.
 //
@@ -31,7 +31,7 @@ namespace {
 
 constexpr double kE = 2.0e11, kNu = 0.3, kA = 1.0;
 
-double mindlin_k(double d_over_a) {  // benchmarks.md section 1, Mindlin column
+double mindlin_k(double d_over_a) {  // docs/benchmarks.md section 1, Mindlin column
   if (d_over_a == 0.1) return 0.0015046;
   if (d_over_a == 0.05) return 0.0013273;
   if (d_over_a == 0.02) return 0.0012754;

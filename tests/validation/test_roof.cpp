@@ -1,4 +1,4 @@
-// Validation: Scordelis-Lo barrel vault roof under self weight (benchmarks.md section 2), the
+// Validation: Scordelis-Lo barrel vault roof under self weight (docs/benchmarks.md section 2), the
 // shipped cases/scordelis_lo_roof.json (quarter model, linear static). Probes A, B, C; lines AB
 // (mid-span section) and CA (crown) against the case's Mindlin profile curves.
 //
@@ -12,7 +12,7 @@
 // 25: +0.35 % / +0.22 %; the models from 13 on are slightly too flexible and the error is not
 // monotone, so the reduced check allows 1.5 % on B and 2 % on A (about twice the largest error
 // measured from 13 on, and above the 9 x 9 model's A). A 5 % error (the SPH regression quoted in
-// benchmarks.md) or the one-point-per-cell under-integration (+21-27 % on B) fails it.
+// docs/benchmarks.md) or the one-point-per-cell under-integration (+21-27 % on B) fails it.
 // Full level: the shipped resolution, with the tolerances (B 1 %, A 2 %, profiles 2 %).
 #include <QtTest/QtTest>
 

@@ -4,7 +4,7 @@
 // values, and print one table row per check so that a run's log is a results table.
 //
 // Every test runs the shipped case file; only the resolution (and, where stated, the load or
-// thickness of a documented variant from benchmarks.md) is overridden. Tolerances are stated
+// thickness of a documented variant from docs/benchmarks.md) is overridden. Tolerances are stated
 // in each test, next to the convergence measurements that justify them.
 #include <QtTest/QtTest>
 

@@ -77,7 +77,7 @@ VtkViewWidget::VtkViewWidget(QWidget* parent, bool interactive)
 }
 
 VtkViewWidget::~VtkViewWidget() {
-  // Disconnect first: the context may be destroyed after this object (rendering.md).
+  // Disconnect first: the context may be destroyed after this object (docs/rendering.md).
   QObject::disconnect(about_to_destroy_);
   makeCurrent();
   finalizeVtkWindow();

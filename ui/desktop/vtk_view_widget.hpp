@@ -1,6 +1,6 @@
 #pragma once
 // A QOpenGLWidget hosting a VTK render window (Debian's VTK Qt module is built for Qt5, so the
-// bridge is ours; /work/shared/rendering.md lists each detail and why it is needed).
+// bridge is ours; docs/rendering.md lists each detail and why it is needed).
 // The widget owns a vtkGenericOpenGLRenderWindow, a trackball-camera interactor and one
 // renderer; callers add props to renderer() and call requestRender(). GUI thread only.
 #include <QOpenGLWidget>

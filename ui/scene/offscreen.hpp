@@ -1,7 +1,7 @@
 #pragma once
 // Off-screen rendering with OSMesa (works with DISPLAY unset) and PNG input/output.
 // Needs the GLX stand-ins of ui/scene/glx_shim.cpp linked into the executable with
-// ENABLE_EXPORTS (see /work/shared/rendering.md and README "Rendering"): the CMake target
+// ENABLE_EXPORTS (see docs/rendering.md and docs/user-guide.md "Rendering"): the CMake target
 // shellsph_glx_shim provides them.
 #include <memory>
 #include <string>

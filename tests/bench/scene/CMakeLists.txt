@@ -1,4 +1,4 @@
-# Off-screen rendering speed (OSMesa, DISPLAY unset): see README "Rendering".
+# Off-screen rendering speed (OSMesa, DISPLAY unset): see docs/user-guide.md "Rendering".
 if(SHELLSPH_GUI)
   shellsph_add_benchmark(NAME bench_render SOURCES bench_render.cpp
     LIBS shellsph::osmesa shellsph_scene shellsph_scene_testdata

@@ -1,5 +1,5 @@
 // Rendering a frame of an n x n particle plate off-screen at 1200 x 800 (OSMesa, MSAA off) and
-// writing the PNG: the figure quoted in README "Rendering".
+// writing the PNG: the figure quoted in docs/user-guide.md "Rendering".
 //   Snapshot/N      everything a `shellsph render` snapshot does after the run: OSMesa context,
 //                   scene (surface, normals, colours, glyphs, labels), render, read back, PNG
 //   FrameUpdate/N   the GUI case: a persistent window and scene, a new frame shown and rendered
