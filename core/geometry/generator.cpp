@@ -53,7 +53,8 @@ struct CellPoint {
   double weight;
 };
 CellPoint cell_point(const Surface& S, const Param (&cp)[4], double s, double t) {
-  const double w[4] = {(1 - s) * (1 - t) / 4, (1 + s) * (1 - t) / 4, (1 + s) * (1 + t) / 4, (1 - s) * (1 + t) / 4};
+  const double w[4] = {(1 - s) * (1 - t) / 4, (1 + s) * (1 - t) / 4, (1 + s) * (1 + t) / 4,
+                       (1 - s) * (1 + t) / 4};
   Param p{0, 0};
   for (int k = 0; k < 4; ++k) p.u += w[k] * cp[k].u, p.v += w[k] * cp[k].v;
   const double dus = ((1 - t) * (cp[1].u - cp[0].u) + (1 + t) * (cp[2].u - cp[3].u)) / 4;
@@ -66,7 +67,8 @@ CellPoint cell_point(const Surface& S, const Param (&cp)[4], double s, double t)
 // 2x2 Gauss points of the cell, point k in the quadrant of corner k.
 std::array<CellPoint, 4> gauss_2x2(const Surface& S, const Param (&cp)[4]) {
   const double g = 1.0 / std::sqrt(3.0);
-  return {cell_point(S, cp, -g, -g), cell_point(S, cp, g, -g), cell_point(S, cp, g, g), cell_point(S, cp, -g, g)};
+  return {cell_point(S, cp, -g, -g), cell_point(S, cp, g, -g), cell_point(S, cp, g, g),
+          cell_point(S, cp, -g, g)};
 }
 
 int count_along(int given, double length, double spacing, bool periodic, const char* path) {
@@ -95,8 +97,8 @@ Discretised discretise(const GeometrySpec& g, const DiscretisationSpec& d) {
     require(n >= need, path,
             (given ? "count " + std::to_string(n) : "spacing " + str(d.spacing) + " m") +
                 " is too coarse for the geometry: it gives " + std::to_string(n) +
-                " particles along a side of length " + str(length) + " m, at least " + std::to_string(need) +
-                " are needed (spacing at most " + str(max_spacing) + " m)");
+                " particles along a side of length " + str(length) + " m, at least " +
+                std::to_string(need) + " are needed (spacing at most " + str(max_spacing) + " m)");
   };
   coarse(nu, min_count, S.length_u, d.count_u > 0, "count_u");
   coarse(nv, std::max(3, d.mls_order + 1), S.length_v, d.count_v > 0, "count_v");
@@ -126,6 +128,8 @@ Discretised discretise(const GeometrySpec& g, const DiscretisationSpec& d) {
   P.position.resize(np), P.normal.resize(np), P.tangent1.resize(np), P.tangent2.resize(np);
   P.area.assign(np, 0.0), P.thickness.assign(np, g.thickness), P.surface_coords.resize(np);
   out.particle_h.assign(np, 0.0);
+  out.particle_spacing.assign(np, mls::SpacingTensor{});
+  std::vector<int> cells_of(np, 0);
   for (std::size_t a = 0; a < np; ++a) {
     P.position[a] = S.point(par[a].u, par[a].v);
     set_frame(S, par[a].u, par[a].v, P.normal[a], P.tangent1[a], P.tangent2[a]);
@@ -134,7 +138,9 @@ Discretised discretise(const GeometrySpec& g, const DiscretisationSpec& d) {
 
   // Quadrature and local spacings come from the unjittered cells (see the header): the support
   // radius then varies smoothly over the surface, and the 2x2 rule sits on square-ish cells.
-  auto grid = [&](int i, int j) { return Param{S.u0 + (((i % nu) + nu) % nu) * du, S.v0 + j * dv}; };
+  auto grid = [&](int i, int j) {
+    return Param{S.u0 + (((i % nu) + nu) % nu) * du, S.v0 + j * dv};
+  };
   StressPointSet& Q = m.stress_points;
   for (int j = 0; j < cells_v; ++j)
     for (int i = 0; i < cells_u; ++i) {
@@ -147,13 +153,22 @@ Discretised discretise(const GeometrySpec& g, const DiscretisationSpec& d) {
       const std::array<CellPoint, 4> gauss = gauss_2x2(S, regular);
       const std::array<CellPoint, 4> tributary = gauss_2x2(S, jittered);
       double cell_area = 0.0, h = 0.0;
+      std::vector<Vec3> sides(4);
       for (int k = 0; k < 4; ++k) {
         cell_area += gauss[k].weight;
-        P.area[c[k]] += tributary[k].weight;  // each quadrant of the (jittered) cell goes to its corner particle
+        P.area[c[k]] +=
+            tributary[k]
+                .weight;  // each quadrant of the (jittered) cell goes to its corner particle
         const Param a = grid(ci[k][0], ci[k][1]), b = grid(ci[(k + 1) % 4][0], ci[(k + 1) % 4][1]);
-        h = std::max(h, norm(S.point(b.u, b.v) - S.point(a.u, a.v)));
+        sides[k] = S.point(b.u, b.v) - S.point(a.u, a.v);
+        h = std::max(h, norm(sides[k]));
       }
-      for (int k = 0; k < 4; ++k) out.particle_h[c[k]] = std::max(out.particle_h[c[k]], h);
+      const mls::SpacingTensor cell_spacing = mls::element_spacing(sides);
+      for (int k = 0; k < 4; ++k) {
+        out.particle_h[c[k]] = std::max(out.particle_h[c[k]], h);
+        out.particle_spacing[c[k]] += cell_spacing;
+        ++cells_of[c[k]];
+      }
       auto add_point = [&](Param p, double w) {
         Vec3 n, t1, t2;
         set_frame(S, p.u, p.v, n, t1, t2);
@@ -161,6 +176,7 @@ Discretised discretise(const GeometrySpec& g, const DiscretisationSpec& d) {
         Q.normal.push_back(n), Q.tangent1.push_back(t1), Q.tangent2.push_back(t2);
         Q.weight.push_back(w), Q.thickness.push_back(g.thickness);
         out.stress_h.push_back(h);
+        out.stress_spacing.push_back(cell_spacing);
       };
       if (d.stress_points == StressPointLayout::CellCentres) {
         add_point(cell_point(S, regular, 0, 0).p, cell_area);
@@ -168,12 +184,18 @@ Discretised discretise(const GeometrySpec& g, const DiscretisationSpec& d) {
         for (const CellPoint& q : gauss) add_point(q.p, q.weight);
       }
       // Two triangles per cell, counter-clockwise about the normal.
-      for (auto tri : {std::array<int, 3>{c[0], c[1], c[2]}, std::array<int, 3>{c[0], c[2], c[3]}}) {
-        const Vec3 e = cross(P.position[tri[1]] - P.position[tri[0]], P.position[tri[2]] - P.position[tri[0]]);
+      for (auto tri :
+           {std::array<int, 3>{c[0], c[1], c[2]}, std::array<int, 3>{c[0], c[2], c[3]}}) {
+        const Vec3 e =
+            cross(P.position[tri[1]] - P.position[tri[0]], P.position[tri[2]] - P.position[tri[0]]);
         if (dot(e, P.normal[tri[0]]) < 0) std::swap(tri[1], tri[2]);
         m.triangles.push_back(tri);
       }
     }
+
+  for (std::size_t a = 0; a < np; ++a)
+    if (cells_of[a] > 0)
+      out.particle_spacing[a] = out.particle_spacing[a].scaled(1.0 / cells_of[a]);
 
   // Named edges with their tangents.
   auto add_edge = [&](const std::string& name, bool along_u, int fixed) {
@@ -182,7 +204,8 @@ Discretised discretise(const GeometrySpec& g, const DiscretisationSpec& d) {
     const int n = along_u ? nu : nv;
     for (int k = 0; k < n; ++k) {
       const int a = along_u ? node(k, fixed) : node(fixed, k);
-      if (std::any_of(list.begin(), list.end(), [a](const EdgeNode& e) { return e.particle == a; })) continue;
+      if (std::any_of(list.begin(), list.end(), [a](const EdgeNode& e) { return e.particle == a; }))
+        continue;
       const Vec3 t = along_u ? tangent_u(S, par[a].u, par[a].v) : tangent_v(S, par[a].u, par[a].v);
       list.push_back({a, t});
       m.edges[name].push_back(a);
@@ -194,12 +217,14 @@ Discretised discretise(const GeometrySpec& g, const DiscretisationSpec& d) {
   // Edges made of several parameter sides (the cap rim) are put in order around the z axis.
   for (auto& [name, list] : out.edge_nodes) {
     const bool multi = (S.edges.u_min == name) + (S.edges.u_max == name) + (S.edges.v_min == name) +
-                           (S.edges.v_max == name) > 1;
+                           (S.edges.v_max == name) >
+                       1;
     if (!multi) continue;
     auto azimuth = [&](const EdgeNode& e) {
       return std::atan2(P.position[e.particle][1], P.position[e.particle][0]);
     };
-    std::stable_sort(list.begin(), list.end(), [&](const EdgeNode& a, const EdgeNode& b) { return azimuth(a) < azimuth(b); });
+    std::stable_sort(list.begin(), list.end(),
+                     [&](const EdgeNode& a, const EdgeNode& b) { return azimuth(a) < azimuth(b); });
     auto& ids = m.edges[name];
     for (std::size_t k = 0; k < list.size(); ++k) ids[k] = list[k].particle;
   }

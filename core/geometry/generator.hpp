@@ -14,6 +14,7 @@
 #include <vector>
 
 #include "core/geometry/surface.hpp"
+#include "core/mls/support.hpp"
 #include "core/model/shell_model.hpp"
 
 namespace shellsph::geometry {
@@ -27,7 +28,12 @@ struct Discretised {
   ShellModel model;
   std::unique_ptr<Surface> surface;
   std::vector<double> particle_h;  // m, local grid spacing around each particle (unjittered)
-  std::vector<double> stress_h;    // m, local grid spacing of the cell holding each stress point (unjittered)
+  std::vector<double>
+      stress_h;  // m, local grid spacing of the cell holding each stress point (unjittered)
+  // Spacing tensors H^2 (core/mls/support.hpp) that shape every MLS support: of the (unjittered)
+  // cell holding each stress point, and the mean of the cells around each particle. Empty: round
+  // supports of radius factor x stress_h / particle_h (a particle set that brings no tensors).
+  std::vector<mls::SpacingTensor> stress_spacing, particle_spacing;
   std::map<std::string, std::vector<EdgeNode>> edge_nodes;
   int count_u = 0, count_v = 0;
 };

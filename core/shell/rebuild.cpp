@@ -29,15 +29,19 @@ Tables rebuild_tables(const RebuildInput& in) {
   ParticleSet current;
   current.position = x;
   Tables t = old;
-  t.nb = neighbors::search(x, xs, in.radius);
+  std::vector<Vec3> t2s(ns);
+  for (int s = 0; s < ns; ++s) t2s[s] = cross(ns_[s], t1s[s]);
+  t.nb = support_search(x, xs, t1s, t2s, in.support);
   const std::size_t slots = t.nb.index.size();
   t.N.assign(slots, 0), t.N1.assign(slots, 0), t.N2.assign(slots, 0);
   t.min_condition = INFINITY, t.max_condition = 0;
   for (int s = 0; s < ns; ++s) {
-    const std::vector<int> ids(t.nb.index.begin() + t.nb.offset[s], t.nb.index.begin() + t.nb.offset[s + 1]);
-    const PointShape sh = shape_at(current, ids, xs[s], t1s[s], cross(ns_[s], t1s[s]), in.radius[s], in.mls_order,
+    const std::vector<int> ids(t.nb.index.begin() + t.nb.offset[s],
+                               t.nb.index.begin() + t.nb.offset[s + 1]);
+    const PointShape sh = shape_at(current, ids, xs[s], t1s[s], t2s[s], in.support[s], in.mls_order,
                                    "stress point " + std::to_string(s) + " (neighbour rebuild)");
-    t.min_condition = std::min(t.min_condition, sh.condition), t.max_condition = std::max(t.max_condition, sh.condition);
+    t.min_condition = std::min(t.min_condition, sh.condition),
+    t.max_condition = std::max(t.max_condition, sh.condition);
     Vec3 A1{0, 0, 0}, A2{0, 0, 0};
     for (std::size_t k = 0; k < ids.size(); ++k)
       A1 = A1 + sh.N1[k] * P.position[ids[k]], A2 = A2 + sh.N2[k] * P.position[ids[k]];
@@ -46,7 +50,8 @@ Tables rebuild_tables(const RebuildInput& in) {
     const Vec3 e1 = (1.0 / u11) * A1;
     const double u12 = dot(e1, A2);
     const double u22 = norm(A2 - u12 * e1);
-    require(u11 > 0 && u22 > 0, "analysis.rebuild", "degenerate reference tangents at stress point " + std::to_string(s));
+    require(u11 > 0 && u22 > 0, "analysis.rebuild",
+            "degenerate reference tangents at stress point " + std::to_string(s));
     Vec3 rA1{0, 0, 0}, rA2{0, 0, 0}, rD{0, 0, 0}, rD1{0, 0, 0}, rD2{0, 0, 0};
     for (std::size_t k = 0; k < ids.size(); ++k) {
       const std::size_t slot = t.nb.offset[s] + k;
@@ -56,7 +61,8 @@ Tables rebuild_tables(const RebuildInput& in) {
       t.N[slot] = sh.N[k], t.N1[slot] = n1, t.N2[slot] = n2;
       const Vec3& X = P.position[ids[k]];
       const Vec3& D = P.normal[ids[k]];
-      rA1 = rA1 + n1 * X, rA2 = rA2 + n2 * X, rD = rD + sh.N[k] * D, rD1 = rD1 + n1 * D, rD2 = rD2 + n2 * D;
+      rA1 = rA1 + n1 * X, rA2 = rA2 + n2 * X, rD = rD + sh.N[k] * D, rD1 = rD1 + n1 * D,
+      rD2 = rD2 + n2 * D;
     }
     t.A1[s] = rA1, t.A2[s] = rA2, t.D[s] = rD, t.D1[s] = rD1, t.D2[s] = rD2;
   }

@@ -8,6 +8,7 @@
 // A rigid motion therefore stays force-free across a rebuild.
 #include <vector>
 
+#include "core/mls/support.hpp"
 #include "core/shell/kernel.hpp"
 
 namespace shellsph::shell {
@@ -17,7 +18,9 @@ struct RebuildInput {
   const ParticleSet* reference = nullptr;  // reference positions and normals
   const std::vector<Vec3>* x = nullptr;    // current positions
   const std::vector<Vec3>* d = nullptr;    // current directors
-  std::vector<double> radius;              // support radius per stress point (m)
+  // Support per stress point, in the tangent frame of its reference chart (stress_point_support):
+  // applied in the current chart (axis 1 along the current image of reference axis 1).
+  std::vector<mls::Support> support;
   int mls_order = 2;
 };
 

@@ -10,12 +10,15 @@
 namespace shellsph::shell {
 
 double default_support_factor(int mls_order) {
-  static const double f[] = {2.0, 2.0, 2.6, 3.2, 4.3};  // 4.3: the corner Gauss point of a square patch keeps a full fifth column
+  static const double f[] = {
+      2.0, 2.0, 2.6, 3.2,
+      4.3};  // 4.3: the corner Gauss point of a square patch keeps a full fifth column
   return f[std::clamp(mls_order, 0, 4)];
 }
 
 PointShape shape_at(const ParticleSet& P, const std::vector<int>& nbrs, const Vec3& where,
-                    const Vec3& t1, const Vec3& t2, double radius, int order, const std::string& name) {
+                    const Vec3& t1, const Vec3& t2, const mls::Support& support, int order,
+                    const std::string& name) {
   std::vector<mls::Point2> y(nbrs.size());
   for (std::size_t k = 0; k < nbrs.size(); ++k) {
     const Vec3 r = P.position[nbrs[k]] - where;
@@ -23,8 +26,44 @@ PointShape shape_at(const ParticleSet& P, const std::vector<int>& nbrs, const Ve
   }
   mls::Settings ms;
   ms.order = order;
-  const mls::ShapeValues v = mls::evaluate(y, radius, ms, name);
+  const mls::ShapeValues v = mls::evaluate(y, support, ms, name);
   return {nbrs, v.n, v.dx, v.dy, v.condition};
+}
+
+mls::Support stress_point_support(const geometry::Discretised& disc, int q, double factor) {
+  const StressPointSet& Q = disc.model.stress_points;
+  if (disc.stress_spacing.empty()) return mls::isotropic_support(factor * disc.stress_h[q]);
+  return mls::support_of(disc.stress_spacing[q], Q.tangent1[q], Q.tangent2[q], factor);
+}
+
+mls::Support particle_support_in(const geometry::Discretised& disc, int a, const Vec3& t1,
+                                 const Vec3& t2, double factor) {
+  if (disc.particle_spacing.empty()) return mls::isotropic_support(factor * disc.particle_h[a]);
+  return mls::support_of(disc.particle_spacing[a], t1, t2, factor);
+}
+
+mls::Support particle_support(const geometry::Discretised& disc, int a, double factor) {
+  const ParticleSet& P = disc.model.particles;
+  return particle_support_in(disc, a, P.tangent1[a], P.tangent2[a], factor);
+}
+
+NeighbourList support_search(const std::vector<Vec3>& particles, const std::vector<Vec3>& where,
+                             const std::vector<Vec3>& t1, const std::vector<Vec3>& t2,
+                             const std::vector<mls::Support>& supports) {
+  std::vector<double> reach(where.size());
+  for (std::size_t q = 0; q < where.size(); ++q) reach[q] = supports[q].reach;
+  const NeighbourList ball = neighbors::search(particles, where, reach);
+  NeighbourList out;
+  out.offset.assign(where.size() + 1, 0);
+  out.index.reserve(ball.index.size());
+  for (std::size_t q = 0; q < where.size(); ++q) {
+    for (int k = ball.offset[q]; k < ball.offset[q + 1]; ++k) {
+      const Vec3 r = particles[ball.index[k]] - where[q];
+      if (supports[q].r({dot(r, t1[q]), dot(r, t2[q])}) <= 1.0) out.index.push_back(ball.index[k]);
+    }
+    out.offset[q + 1] = static_cast<int>(out.index.size());
+  }
+  return out;
 }
 
 NeighbourList slots_of_particles(const NeighbourList& nb, std::size_t particles) {
@@ -34,34 +73,39 @@ NeighbourList slots_of_particles(const NeighbourList& nb, std::size_t particles)
   for (std::size_t a = 0; a < particles; ++a) out.offset[a + 1] += out.offset[a];
   out.index.resize(nb.index.size());
   std::vector<int> fill(out.offset.begin(), out.offset.end() - 1);
-  for (std::size_t k = 0; k < nb.index.size(); ++k) out.index[fill[nb.index[k]]++] = static_cast<int>(k);
+  for (std::size_t k = 0; k < nb.index.size(); ++k)
+    out.index[fill[nb.index[k]]++] = static_cast<int>(k);
   return out;
 }
 
-Tables build_tables(const geometry::Discretised& disc, const MaterialSpec& mat, const TableSettings& s) {
+Tables build_tables(const geometry::Discretised& disc, const MaterialSpec& mat,
+                    const TableSettings& s) {
   const ParticleSet& P = disc.model.particles;
   const StressPointSet& Q = disc.model.stress_points;
   const int ns = static_cast<int>(Q.size());
-  std::vector<double> radius(ns);
-  for (int q = 0; q < ns; ++q) radius[q] = s.support_factor * disc.stress_h[q];
+  std::vector<mls::Support> support(ns);
+  for (int q = 0; q < ns; ++q) support[q] = stress_point_support(disc, q, s.support_factor);
   Tables t;
-  t.nb = neighbors::search(P.position, Q.position, radius);
+  t.nb = support_search(P.position, Q.position, Q.tangent1, Q.tangent2, support);
   const std::size_t slots = t.nb.index.size();
   t.N.resize(slots), t.N1.resize(slots), t.N2.resize(slots);
   t.A1.resize(ns), t.A2.resize(ns), t.D.resize(ns), t.D1.resize(ns), t.D2.resize(ns);
   t.min_condition = INFINITY, t.max_condition = 0;
   for (int q = 0; q < ns; ++q) {
-    const std::vector<int> nbrs(t.nb.index.begin() + t.nb.offset[q], t.nb.index.begin() + t.nb.offset[q + 1]);
+    const std::vector<int> nbrs(t.nb.index.begin() + t.nb.offset[q],
+                                t.nb.index.begin() + t.nb.offset[q + 1]);
     std::ostringstream name;
     name << "stress point " << q << " (" << Q.position[q][0] << ", " << Q.position[q][1] << ", "
          << Q.position[q][2] << ")";
     PointShape sh;
     try {
-      sh = shape_at(P, nbrs, Q.position[q], Q.tangent1[q], Q.tangent2[q], radius[q], s.mls_order, name.str());
+      sh = shape_at(P, nbrs, Q.position[q], Q.tangent1[q], Q.tangent2[q], support[q], s.mls_order,
+                    name.str());
     } catch (const InputError& e) {
       std::ostringstream msg;
-      msg << "support factor " << s.support_factor << " (radius " << radius[q] << " m) is too small for MLS order "
-          << s.mls_order << ": " << e.what() << "; allowed: a support factor giving a regular moment matrix"
+      msg << "support factor " << s.support_factor << " (radius " << support[q].reach
+          << " m) is too small for MLS order " << s.mls_order << ": " << e.what()
+          << "; allowed: a support factor giving a regular moment matrix"
           << " everywhere, e.g. the default " << default_support_factor(s.mls_order);
       throw InputError("discretisation.support_factor", msg.str());
     }
@@ -91,8 +135,9 @@ Tables build_tables(const geometry::Discretised& disc, const MaterialSpec& mat, 
   const int np = static_cast<int>(P.size());
   t.slots_of_particle = slots_of_particles(t.nb, P.size());
   for (int a = 0; a < np; ++a)
-    require(t.slots_of_particle.count(a) > 0, "discretisation.support_factor",
-            "particle " + std::to_string(a) + " supports no stress point: increase the support factor");
+    require(
+        t.slots_of_particle.count(a) > 0, "discretisation.support_factor",
+        "particle " + std::to_string(a) + " supports no stress point: increase the support factor");
   return t;
 }
 

@@ -6,6 +6,7 @@
 
 #include "core/geometry/generator.hpp"
 #include "core/mls/mls.hpp"
+#include "core/mls/support.hpp"
 #include "core/shell/kernel.hpp"
 
 namespace shellsph::shell {
@@ -27,13 +28,28 @@ struct PointShape {
   double condition = 0;
 };
 PointShape shape_at(const ParticleSet& P, const std::vector<int>& nbrs, const Vec3& where,
-                    const Vec3& t1, const Vec3& t2, double radius, int order, const std::string& name);
+                    const Vec3& t1, const Vec3& t2, const mls::Support& support, int order,
+                    const std::string& name);
+
+// Supports shaped by the local spacing (core/mls/support.hpp): of stress point q and of particle
+// a in their own tangent frames, and of the particle a at a frame (t1, t2) of another point.
+mls::Support stress_point_support(const geometry::Discretised& disc, int q, double factor);
+mls::Support particle_support(const geometry::Discretised& disc, int a, double factor);
+mls::Support particle_support_in(const geometry::Discretised& disc, int a, const Vec3& t1,
+                                 const Vec3& t2, double factor);
+
+// The particles inside each query point's support: within the reach in space and inside the
+// ellipse in the point's tangent coordinates (t1, t2), in increasing index.
+NeighbourList support_search(const std::vector<Vec3>& particles, const std::vector<Vec3>& where,
+                             const std::vector<Vec3>& t1, const std::vector<Vec3>& t2,
+                             const std::vector<mls::Support>& supports);
 
 // Transposed adjacency for the deterministic gather: the slots (pair indices of `nb`) that
 // touch each of `particles` particles, in increasing slot order.
 NeighbourList slots_of_particles(const NeighbourList& nb, std::size_t particles);
 
 // Builds the kernel tables for the stress points; material constants per stress point.
-Tables build_tables(const geometry::Discretised& disc, const MaterialSpec& mat, const TableSettings& s);
+Tables build_tables(const geometry::Discretised& disc, const MaterialSpec& mat,
+                    const TableSettings& s);
 
 }  // namespace shellsph::shell

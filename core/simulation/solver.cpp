@@ -13,10 +13,12 @@ using boundary::mat_vec;
 Solver::Solver(Setup& setup) : s_(setup), linear_(!setup.input.analysis.nonlinear) {
   n_ = s_.disc.model.particles.size();
   const Vec3 z{0, 0, 0};
-  u_.assign(n_, z), v_.assign(n_, z), acc_.assign(n_, z), omega_.assign(n_, z), alpha_.assign(n_, z);
+  u_.assign(n_, z), v_.assign(n_, z), acc_.assign(n_, z), omega_.assign(n_, z),
+      alpha_.assign(n_, z);
   theta_.assign(n_, z), R_.assign(n_, shell::identity()), x_.assign(n_, z), du_.assign(n_, z);
   smooth_v_.assign(n_, z), smooth_w_.assign(n_, z);
-  fext_.assign(n_, z), fext_prev_.assign(n_, z), reaction_.assign(n_, z), reaction_prev_.assign(n_, z);
+  fext_.assign(n_, z), fext_prev_.assign(n_, z), reaction_.assign(n_, z),
+      reaction_prev_.assign(n_, z);
   dir_ = linear_ ? std::vector<Vec3>(n_, z) : s_.disc.model.particles.normal;
   s_.constraints.field.project(v_, true, nullptr);
   s_.constraints.rotation_field.project(omega_, true, nullptr);
@@ -95,7 +97,7 @@ void Solver::step(double dt) {
   for (std::size_t a = 0; a < n_; ++a) {
     du[a] = dt * v_[a] + (0.5 * dt * dt) * acc_[a];  // eq. 36 with beta = 0
     u_[a] = u_[a] + du[a];
-    v_[a] = v_[a] + (0.5 * dt) * acc_[a];            // eq. 37 predictor, gamma = 1/2
+    v_[a] = v_[a] + (0.5 * dt) * acc_[a];  // eq. 37 predictor, gamma = 1/2
     const Vec3 dphi = dt * omega_[a] + (0.5 * dt * dt) * alpha_[a];
     if (linear_) {
       theta_[a] = theta_[a] + dphi;
@@ -146,7 +148,9 @@ void Solver::smooth_velocities(double zeta) {
   dissipated_ += k0 - kinetic_energy();
 }
 
-void Solver::zero_velocities() { damp_velocities(0.0); }
+void Solver::zero_velocities() {
+  damp_velocities(0.0);
+}
 
 void Solver::damp_velocities(double factor) {
   const double k0 = kinetic_energy();
@@ -169,8 +173,9 @@ std::size_t Solver::rebuild_neighbours() {
   shell::RebuildInput in;
   in.old = &s_.kernel->tables(), in.reference = &P, in.x = &x, in.d = &d;
   in.mls_order = s_.input.discretisation.mls_order;
-  in.radius.resize(s_.disc.stress_h.size());
-  for (std::size_t q = 0; q < in.radius.size(); ++q) in.radius[q] = s_.support_factor * s_.disc.stress_h[q];
+  in.support.resize(s_.disc.stress_h.size());
+  for (std::size_t q = 0; q < in.support.size(); ++q)
+    in.support[q] = shell::stress_point_support(s_.disc, static_cast<int>(q), s_.support_factor);
   s_.kernel = std::make_unique<shell::Kernel>(shell::rebuild_tables(in), n_);
   u_rebuild_ = u_;
   compute_accelerations();
@@ -179,13 +184,15 @@ std::size_t Solver::rebuild_neighbours() {
 
 double Solver::displacement_since_rebuild() const {
   double m = 0;
-  for (std::size_t a = 0; a < n_; ++a) m = std::max(m, norm(u_[a] - (u_rebuild_.empty() ? Vec3{0, 0, 0} : u_rebuild_[a])));
+  for (std::size_t a = 0; a < n_; ++a)
+    m = std::max(m, norm(u_[a] - (u_rebuild_.empty() ? Vec3{0, 0, 0} : u_rebuild_[a])));
   return m;
 }
 
 double Solver::kinetic_energy() const {
   double k = 0;
-  for (std::size_t a = 0; a < n_; ++a) k += 0.5 * (s_.mass[a] * dot(v_[a], v_[a]) + s_.inertia[a] * dot(omega_[a], omega_[a]));
+  for (std::size_t a = 0; a < n_; ++a)
+    k += 0.5 * (s_.mass[a] * dot(v_[a], v_[a]) + s_.inertia[a] * dot(omega_[a], omega_[a]));
   return k;
 }
 
@@ -229,7 +236,9 @@ Vec3 Solver::director(int a) const {
   return linear_ ? normalized(n + cross(theta_[a], n)) : dir_[a];
 }
 
-Vec3 Solver::rotation(int a) const { return linear_ ? theta_[a] : shell::rotation_vector(R_[a]); }
+Vec3 Solver::rotation(int a) const {
+  return linear_ ? theta_[a] : shell::rotation_vector(R_[a]);
+}
 
 Vec3 Solver::reaction_on(const std::string& edge) const {
   Vec3 f{0, 0, 0};
@@ -242,7 +251,8 @@ Vec3 Solver::reaction_on(const std::string& edge) const {
 bool Solver::finite_state() const {
   for (std::size_t a = 0; a < n_; ++a)
     for (int i = 0; i < 3; ++i)
-      if (!std::isfinite(u_[a][i]) || !std::isfinite(v_[a][i]) || !std::isfinite(omega_[a][i])) return false;
+      if (!std::isfinite(u_[a][i]) || !std::isfinite(v_[a][i]) || !std::isfinite(omega_[a][i]))
+        return false;
   return std::isfinite(forces_.strain_energy);
 }
 

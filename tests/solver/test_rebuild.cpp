@@ -16,7 +16,8 @@ namespace {
 Case cylinder_patch() {
   Case c;
   c.geometry.type = GeometryType::Cylinder;
-  c.geometry.radius = 1.0, c.geometry.length = 1.0, c.geometry.half_angle_deg = 30, c.geometry.thickness = 0.02;
+  c.geometry.radius = 1.0, c.geometry.length = 1.0, c.geometry.half_angle_deg = 30,
+  c.geometry.thickness = 0.02;
   c.discretisation.count_u = 9, c.discretisation.count_v = 9;
   return c;
 }
@@ -25,7 +26,9 @@ shell::Tables rebuilt(const Setup& s, const std::vector<Vec3>& x, const std::vec
   shell::RebuildInput in;
   in.old = &s.kernel->tables(), in.reference = &s.disc.model.particles, in.x = &x, in.d = &d;
   in.mls_order = s.input.discretisation.mls_order;
-  for (double h : s.disc.stress_h) in.radius.push_back(s.support_factor * h);
+  for (std::size_t q = 0; q < s.disc.stress_h.size(); ++q)
+    in.support.push_back(
+        shell::stress_point_support(s.disc, static_cast<int>(q), s.support_factor));
   return shell::rebuild_tables(in);
 }
 
@@ -54,10 +57,12 @@ class RebuildTest : public QObject {
     shell::Forces f;
     k.compute(shell::Kinematics::Nonlinear, x, d, 0, 0, f);
     // Force scale: membrane stiffness x spacing; round-off of O(1e-12) relative expected.
-    const double scale = s.input.material.youngs_modulus * s.input.geometry.thickness * s.disc.model.spacing;
+    const double scale =
+        s.input.material.youngs_modulus * s.input.geometry.thickness * s.disc.model.spacing;
     double fmax = 0;
     for (auto& v : f.f) fmax = std::max(fmax, norm(v));
-    QVERIFY2(fmax < 1e-9 * scale, qPrintable(QString("max force %1 N, scale %2 N").arg(fmax).arg(scale)));
+    QVERIFY2(fmax < 1e-9 * scale,
+             qPrintable(QString("max force %1 N, scale %2 N").arg(fmax).arg(scale)));
     QVERIFY(std::abs(f.strain_energy) < 1e-12 * scale * s.disc.model.spacing);
   }
 
