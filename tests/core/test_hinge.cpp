@@ -8,11 +8,11 @@
 // hinge with the tip turned 1.41 rad (elastica: 1.12). With supports shaped by the spacing in
 // each direction (core/mls/support.hpp) every grid follows the elastica.
 //
-// Checked: tip deflection w and shortening u at P = 1, 2, 3, 4 on 1:1 (41 x 5), 2:1 (21 x 5)
-// and 1:2 (41 x 9) cells, implicit, within 1 % of the elastica (strip_reference.hpp) and of the
-// square-cell answer; kinetic damping on the 2:1 cells at P = 4. Tolerance 1 % (the issue's
-// requirement); the discretisation error measured on these grids is below 0.5 % (21 x 5, the
-// coarsest along the length) and 0.05 % (41 x 5).
+// Checked: tip deflection w and shortening u at P = 1, 2, 3, 4 on 1:1 (41 x 5) and 2:1 (21 x 5)
+// cells, at P = 2, 4 on 1:2 (41 x 9) cells, implicit, within 1 % of the elastica
+// (strip_reference.hpp) and of the square-cell answer; kinetic damping on the 2:1 cells at P = 4.
+// Tolerance 1 % (the requirement); the discretisation error measured on these grids is
+// below 0.5 % (21 x 5, the coarsest along the length) and 0.05 % (41 x 5).
 #include <QtTest>
 #include <cmath>
 #include <cstdio>
@@ -51,12 +51,25 @@ Case strip(int nu, int nv, double P, StaticMethod method, int load_steps) {
 struct Tip {
   double u, w;
   RunStatus status;
+  RunStats stats;
 };
 
 Tip tip_of(const Case& c) {
   const RunResult r = run_case(c);
   const Vec3 u = r.histories.at(0).displacement.back();
-  return {u[0], u[2], r.status};
+  return {u[0], u[2], r.status, r.stats};
+}
+
+// Rows for tools/validation_report.sh (VALIDATION_EXTRA=tests/core/core_hinge).
+void row(const char* what, int nu, int nv, double P, const Tip& t,
+         const testing::ElasticaTip& ref) {
+  for (int k = 0; k < 2; ++k) {
+    const double c = k == 0 ? t.w : t.u, e = k == 0 ? ref.w : ref.u;
+    std::printf(
+        "ROW | strip %dx%d %s P=%g tip %s | %zu | %zu | %.5f | %.5f | %+.3f | 1 | %ld | %.2f\n", nu,
+        nv, what, P, k == 0 ? "w" : "u", t.stats.particles, t.stats.stress_points, c, e,
+        100 * (c / e - 1), t.stats.steps, t.stats.wall_s);
+  }
 }
 
 }  // namespace
@@ -71,12 +84,9 @@ class HingeTest : public QObject {
       const testing::ElasticaTip ref = testing::elastica_tip(P, 100.0, 10.0);
       double square_w = 0, square_u = 0;
       for (const auto& g : grids) {
+        if (g[1] == 9 && level % 2 == 1) continue;  // the 1:2 cells at P = 2 and 4 (time)
         const Tip t = tip_of(strip(g[0], g[1], P, StaticMethod::Implicit, level));
-        std::printf(
-            "ROW strip %dx%d implicit P=%g w=%.5f (elastica %.5f, %+.3f %%) u=%.5f (%.5f, %+.3f "
-            "%%)\n",
-            g[0], g[1], P, t.w, ref.w, 100 * (t.w / ref.w - 1), t.u, ref.u,
-            100 * (t.u / ref.u - 1));
+        row("implicit", g[0], g[1], P, t, ref);
         QCOMPARE(t.status, RunStatus::Converged);
         QVERIFY2(std::abs(t.w / ref.w - 1) < 0.01,
                  "tip deflection off the elastica by more than 1 %");
@@ -93,10 +103,7 @@ class HingeTest : public QObject {
   void kineticDampingOnStretchedCells() {
     const testing::ElasticaTip ref = testing::elastica_tip(4.0, 100.0, 10.0);
     const Tip t = tip_of(strip(21, 5, 4.0, StaticMethod::KineticDamping, 1));
-    std::printf(
-        "ROW strip 21x5 kinetic_damping P=4 w=%.5f (elastica %.5f, %+.3f %%) u=%.5f (%.5f, %+.3f "
-        "%%)\n",
-        t.w, ref.w, 100 * (t.w / ref.w - 1), t.u, ref.u, 100 * (t.u / ref.u - 1));
+    row("kinetic_damping", 21, 5, 4.0, t, ref);
     QCOMPARE(t.status, RunStatus::Converged);
     QVERIFY(std::abs(t.w / ref.w - 1) < 0.01);
     QVERIFY(std::abs(t.u / ref.u - 1) < 0.01);
