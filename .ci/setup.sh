@@ -17,7 +17,7 @@ packages=(
   # sparse direct solver (issue 15)
   # -
   # surface meshes and CAD (issue 14)
-  # -
+  libgmsh-dev
   # animation export (issue 16)
   # -
   # Slurm cluster for the study executor test (issue 17)

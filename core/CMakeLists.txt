@@ -10,3 +10,17 @@ target_compile_definitions(shellsph_core PUBLIC SHELLSPH_VERSION="${PROJECT_VERS
   SHELLSPH_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 find_package(OpenMP REQUIRED)
 target_link_libraries(shellsph_core PUBLIC OpenMP::OpenMP_CXX)
+
+# Gmsh (Debian libgmsh-dev, no CMake package): CAD, .geo and .msh import and remeshing
+# (core/io/mesh_import_gmsh.cpp). Without it those formats are refused with a clear message.
+option(SHELLSPH_GMSH "Use Gmsh for CAD and .msh import when it is installed" ON)
+find_path(GMSH_INCLUDE_DIR gmsh.h)
+find_library(GMSH_LIBRARY gmsh)
+if(SHELLSPH_GMSH AND GMSH_INCLUDE_DIR AND GMSH_LIBRARY)
+  target_include_directories(shellsph_core SYSTEM PRIVATE ${GMSH_INCLUDE_DIR})
+  target_link_libraries(shellsph_core PRIVATE ${GMSH_LIBRARY})
+  target_compile_definitions(shellsph_core PRIVATE SHELLSPH_HAVE_GMSH)
+  message(STATUS "Gmsh: ${GMSH_LIBRARY}")
+else()
+  message(STATUS "Gmsh: not found (CAD and .msh import disabled)")
+endif()
