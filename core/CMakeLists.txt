@@ -17,9 +17,14 @@ option(SHELLSPH_GMSH "Use Gmsh for CAD and .msh import when it is installed" ON)
 find_path(GMSH_INCLUDE_DIR gmsh.h)
 find_library(GMSH_LIBRARY gmsh)
 if(SHELLSPH_GMSH AND GMSH_INCLUDE_DIR AND GMSH_LIBRARY)
-  target_include_directories(shellsph_core SYSTEM PRIVATE ${GMSH_INCLUDE_DIR})
+  # Only the one file that calls Gmsh sees its header and the define (no rebuild of the rest).
+  set_source_files_properties(${CMAKE_CURRENT_SOURCE_DIR}/io/mesh_import_gmsh.cpp PROPERTIES
+    COMPILE_DEFINITIONS SHELLSPH_HAVE_GMSH)
+  if(NOT GMSH_INCLUDE_DIR STREQUAL "/usr/include")
+    set_property(SOURCE ${CMAKE_CURRENT_SOURCE_DIR}/io/mesh_import_gmsh.cpp APPEND PROPERTY
+      COMPILE_OPTIONS -isystem ${GMSH_INCLUDE_DIR})
+  endif()
   target_link_libraries(shellsph_core PRIVATE ${GMSH_LIBRARY})
-  target_compile_definitions(shellsph_core PRIVATE SHELLSPH_HAVE_GMSH)
   message(STATUS "Gmsh: ${GMSH_LIBRARY}")
 else()
   message(STATUS "Gmsh: not found (CAD and .msh import disabled)")

@@ -52,7 +52,6 @@ Discretised discretise_mesh(const PreparedMesh& pm, double thickness, const Disc
 
   StressPointSet& Q = m.stress_points;
   const bool one_point = d.stress_points == StressPointLayout::CellCentres;
-  std::vector<std::vector<int>> points_of(mesh.triangles.size());
   for (std::size_t ti = 0; ti < mesh.triangles.size(); ++ti) {
     const auto& t = mesh.triangles[ti];
     const double area =
@@ -71,7 +70,6 @@ Discretised discretise_mesh(const PreparedMesh& pm, double thickness, const Disc
       n = normalized(n);
       Vec3 t1, t2;
       frame(n, t1, t2);
-      points_of[ti].push_back(static_cast<int>(Q.position.size()));
       Q.position.push_back(x), Q.normal.push_back(n), Q.tangent1.push_back(t1),
           Q.tangent2.push_back(t2);
       Q.weight.push_back(w), Q.thickness.push_back(thickness);
@@ -96,10 +94,6 @@ Discretised discretise_mesh(const PreparedMesh& pm, double thickness, const Disc
       list.push_back({nodes[k], normalized(P.position[next] - P.position[prev])});
     }
     m.edges[name] = nodes;
-  }
-  for (const auto& [name, tris] : pm.regions) {
-    auto& ids = m.regions[name];
-    for (int t : tris) ids.insert(ids.end(), points_of[t].begin(), points_of[t].end());
   }
   m.spacing = pm.mean_edge;
   m.flat = std::all_of(P.normal.begin(), P.normal.end(),

@@ -45,8 +45,6 @@ struct ShellModel {
   StressPointSet stress_points;
   // Named edges: particle indices along each edge, in order along the edge.
   std::map<std::string, std::vector<int>> edges;
-  // Named surface regions (imported meshes' physical groups): stress-point indices of each.
-  std::map<std::string, std::vector<int>> regions;
   // Surface triangulation over particle indices (for display and exports), counter-clockwise
   // seen from the normal side.
   std::vector<std::array<int, 3>> triangles;

@@ -66,6 +66,12 @@ class TestShippedStages : public QObject {
                                          "probe_history",       "line_profiles"}
                           << (static_only + QStringList{"pressure", "gravity", "point_force",
                                                         "reference_comparison"});
+    QTest::newRow("pinched cylinder")
+        << "pinched_cylinder"
+        << QStringList{"geometry:cylinder", "internal_forces(linear)", "initial_curvature",
+                       "point_force",       "quasi_static:implicit",   "reference_comparison"}
+        << (dynamic_only +
+            QStringList{"pressure", "gravity", "neighbour_rebuild", "rodrigues_rotation_update"});
   }
 
   void stage_list_matches_the_scene() {
@@ -87,7 +93,7 @@ class TestShippedStages : public QObject {
     int count = 0;
     for (const auto& e : std::filesystem::directory_iterator(SHELLSPH_SOURCE_DIR "/cases"))
       count += e.path().extension() == ".json";
-    QCOMPARE(count, 5);  // add a row above for a new case file
+    QCOMPARE(count, 6);  // add a row above for a new case file
   }
 };
 

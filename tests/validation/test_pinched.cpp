@@ -44,7 +44,8 @@ class TestPinchedValidation : public QObject {
     QVERIFY(rr);
     QCOMPARE(rr->expected, -1.8248e-5);
     QString why;
-    QVERIFY2(check_value(std::string("pinched cylinder, deflection under the load") + (full_level() ? "" : " (n = 40)"),
+    QVERIFY2(check_value(std::string("pinched cylinder, deflection under the load") +
+                             (full_level() ? "" : " (n = 40)"),
                          r, rr->computed, rr->expected, 0.02, why),
              qPrintable(why));
   }
