@@ -21,7 +21,7 @@ packages=(
   # animation export (issue 16)
   # -
   # Slurm cluster for the study executor test (issue 17)
-  # -
+  slurm-wlm munge
   # sanitizers and fuzzing (issue 19)
   # -
 )

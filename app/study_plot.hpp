@@ -13,6 +13,8 @@ namespace shellsph::app {
 // per setting and quantity; `quantity` non-empty keeps only that quantity). Prints what it did
 // or why it did not to stdout/stderr. Returns an exit code of app/commands.hpp: kExitOk,
 // kExitUnavailable (no rendering in this build), kExitFailure (nothing to plot, cannot write).
-int write_study_plot(const study::Study& study, const std::string& png, const std::string& quantity);
+// `verbose` false: only failures are printed (the redraws while a study runs).
+int write_study_plot(const study::Study& study, const std::string& png, const std::string& quantity,
+                     bool verbose = true);
 
 }  // namespace shellsph::app

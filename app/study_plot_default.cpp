@@ -7,10 +7,13 @@
 
 namespace shellsph::app {
 
-__attribute__((weak)) int write_study_plot(const study::Study&, const std::string& png, const std::string&) {
-  std::printf("note: %s not written: this build has no rendering (configure with SHELLSPH_GUI=ON); "
-              "study.csv and study.md hold the same data\n",
-              png.c_str());
+__attribute__((weak)) int write_study_plot(const study::Study&, const std::string& png,
+                                           const std::string&, bool verbose) {
+  if (!verbose) return kExitUnavailable;
+  std::printf(
+      "note: %s not written: this build has no rendering (configure with SHELLSPH_GUI=ON); "
+      "study.csv and study.md hold the same data\n",
+      png.c_str());
   return kExitUnavailable;
 }
 

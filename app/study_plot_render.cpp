@@ -9,17 +9,21 @@
 
 namespace shellsph::app {
 
-int write_study_plot(const study::Study& s, const std::string& png, const std::string& quantity) {
+int write_study_plot(const study::Study& s, const std::string& png, const std::string& quantity,
+                     bool verbose) {
   const std::size_t series = scene::study_series(s, quantity).size();
   if (series == 0) {
-    std::fprintf(stderr, "shellsph study: %s not written: no successful run with a measured, non-zero error\n",
-                 png.c_str());
+    if (!verbose) return kExitFailure;
+    std::fprintf(
+        stderr,
+        "shellsph study: %s not written: no successful run with a measured, non-zero error\n",
+        png.c_str());
     return kExitFailure;
   }
   try {
     const scene::PlotSpec spec = scene::study_plot(s, quantity);
     scene::write_png(scene::render_plot(spec, scene::ImageSize{1200, 800}), png);
-    std::printf("wrote %s (%zu series)\n", png.c_str(), series);
+    if (verbose) std::printf("wrote %s (%zu series)\n", png.c_str(), series);
     return kExitOk;
   } catch (const std::exception& e) {
     std::fprintf(stderr, "shellsph study: cannot write %s: %s\n", png.c_str(), e.what());

@@ -28,10 +28,10 @@ struct OrderEstimate {
   std::string quantity;
   std::string setting;
   std::vector<double> spacing, error;  // the points used, coarse to fine (finite, error > 0)
-  double order = 0;       // slope of log(error) against log(spacing) over all points; NaN if < 2
+  double order = 0;         // slope of log(error) against log(spacing) over all points; NaN if < 2
   double finest_order = 0;  // slope between the two finest points; NaN if < 2
   bool sign_changes = false;  // computed - expected changes sign along the series
-  std::string note;       // "" or why the order is not meaningful (not monotone, < 2 points)
+  std::string note;           // "" or why the order is not meaningful (not monotone, < 2 points)
 };
 
 // One estimate per (setting, quantity) when the study varies a resolution; rows whose run
@@ -48,6 +48,7 @@ struct WorkPrecisionSeries {
 // is one quantity, only the quantity when there is one setting). `quantity` non-empty keeps
 // that quantity only. Points with a zero or non-finite error or time are left out (a log axis);
 // series left without points are dropped.
-std::vector<WorkPrecisionSeries> work_precision_series(const Study& s, const std::string& quantity = "");
+std::vector<WorkPrecisionSeries> work_precision_series(const Study& s,
+                                                       const std::string& quantity = "");
 
 }  // namespace shellsph::study

@@ -21,7 +21,8 @@ std::string path_of(const std::string& assignment) {
 }
 
 // Reads the case with the --set overrides plus `extra`; rethrows with `what` in front.
-void check_reads(const StudyPlan& plan, const std::vector<std::string>& extra, const std::string& what) {
+void check_reads(const StudyPlan& plan, const std::vector<std::string>& extra,
+                 const std::string& what) {
   std::vector<std::string> overrides = plan.sets;
   overrides.insert(overrides.end(), extra.begin(), extra.end());
   try {
@@ -63,7 +64,8 @@ std::vector<std::string> split_values(const std::string& text) {
 Variation parse_variation(const std::string& text) {
   const auto eq = text.find('=');
   if (eq == std::string::npos)
-    throw InputError("--vary", "'" + text + "' is not PATH=V1,V2,... (e.g. discretisation.spacing=0.1,0.05)");
+    throw InputError("--vary",
+                     "'" + text + "' is not PATH=V1,V2,... (e.g. discretisation.spacing=0.1,0.05)");
   Variation v;
   v.path = trimmed(text.substr(0, eq));
   if (v.path.empty()) throw InputError("--vary", "'" + text + "' has an empty PATH before '='");
@@ -109,13 +111,16 @@ void check_plan(const StudyPlan& plan) {
   for (std::size_t k = 0; k < plan.variations.size(); ++k) {
     const std::string& p = plan.variations[k].path;
     for (std::size_t j = 0; j < k; ++j)
-      if (plan.variations[j].path == p) throw InputError("--vary", p + " is varied twice; give all its values in one --vary");
+      if (plan.variations[j].path == p)
+        throw InputError("--vary", p + " is varied twice; give all its values in one --vary");
     for (const std::string& s : plan.sets)
-      if (path_of(s) == p) throw InputError("--vary", p + " is both varied and fixed by --set " + s);
+      if (path_of(s) == p)
+        throw InputError("--vary", p + " is both varied and fixed by --set " + s);
   }
   check_reads(plan, {}, "case " + plan.case_path);
   for (const Variation& v : plan.variations)
-    for (const std::string& value : v.values) check_reads(plan, {v.path + "=" + value}, "--vary " + v.path + "=" + value);
+    for (const std::string& value : v.values)
+      check_reads(plan, {v.path + "=" + value}, "--vary " + v.path + "=" + value);
   for (const Combination& c : combinations(plan.variations)) {
     std::string joined;
     for (const std::string& a : c.assignments) joined += (joined.empty() ? "" : " ") + a;

@@ -16,9 +16,9 @@ struct Variation {
 };
 
 struct StudyPlan {
-  std::string case_path;                 // case file (.json)
-  std::vector<std::string> sets;         // "PATH=VALUE" applied to every run
-  std::vector<Variation> variations;     // in command-line order
+  std::string case_path;              // case file (.json)
+  std::vector<std::string> sets;      // "PATH=VALUE" applied to every run
+  std::vector<Variation> variations;  // in command-line order
 };
 
 // One run of the study: the value index of each variation and the assignments it adds.

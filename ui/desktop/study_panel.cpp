@@ -1,7 +1,10 @@
 #include "ui/desktop/study_panel.hpp"
 
 #include <QCheckBox>
+#include <QComboBox>
 #include <QDoubleSpinBox>
+#include <QFileDialog>
+#include <QFormLayout>
 #include <QGridLayout>
 #include <QGroupBox>
 #include <QHBoxLayout>
@@ -11,12 +14,14 @@
 #include <QPlainTextEdit>
 #include <QProgressBar>
 #include <QPushButton>
+#include <QSpinBox>
 #include <QSplitter>
 #include <QStackedWidget>
 #include <QTableWidget>
 #include <QVBoxLayout>
 
 #include "core/model/errors.hpp"
+#include "core/study/runner.hpp"
 #include "ui/desktop/plot_widget.hpp"
 #include "ui/desktop/study_controller.hpp"
 
@@ -49,6 +54,13 @@ bool uses(const QString& path, const Case& c) {
   if (path == "analysis.dt_safety")  // explicit time stepping only
     return !is_static || c.analysis.static_method != StaticMethod::Implicit;
   return true;
+}
+
+// What the Run-on choice shows for each of the core's executors.
+QString executor_label(const std::string& name) {
+  if (name == "local") return QObject::tr("This computer");
+  if (name == "slurm") return QObject::tr("Slurm cluster");
+  return QString::fromStdString(name);
 }
 
 // The varied path named by a check_plan / parse_variation message, or "".
@@ -89,7 +101,12 @@ StudyPanel::StudyPanel(QWidget* parent) : QWidget(parent), controller_(new Study
 
   connect(controller_, &StudyController::started, this, &StudyPanel::onStarted);
   connect(controller_, &StudyController::runStarted, this, &StudyPanel::onRunStarted);
-  connect(controller_, &StudyController::rowFinished, this, &StudyPanel::onRowFinished);
+  connect(controller_, &StudyController::rowFinished, this,
+          [this](int index, int) { onRowFinished(index); });
+  connect(controller_, &StudyController::note, this, [this](const QString& text) {
+    status_->setText(text);
+    status_->setToolTip(text);
+  });
   connect(controller_, &StudyController::finished, this, &StudyPanel::onFinished);
   rebuildTable();
   updateButtons();
@@ -128,6 +145,7 @@ QWidget* StudyPanel::createControls() {
   timeout_->setSpecialValueText(tr("none"));
   limit->addWidget(timeout_, 1);
   v->addLayout(limit);
+  v->addWidget(createExecutorControls(box));
 
   auto* buttons = new QHBoxLayout;
   start_ = new QPushButton(tr("Start study"), box);
@@ -165,6 +183,145 @@ QWidget* StudyPanel::createControls() {
   box->setMinimumWidth(320);
   box->setMaximumWidth(420);
   return box;
+}
+
+QWidget* StudyPanel::createExecutorControls(QWidget* parent) {
+  auto* group = new QGroupBox(tr("Run on"), parent);
+  auto* v = new QVBoxLayout(group);
+  v->setContentsMargins(6, 4, 6, 4);
+  v->setSpacing(2);
+  executor_ = new QComboBox(group);
+  executor_->setObjectName("studyExecutor");
+  for (const std::string& name : study::executor_names())
+    executor_->addItem(executor_label(name), QString::fromStdString(name));
+  executor_->setToolTip(
+      tr("Where the runs go: child processes on this computer, or one Slurm "
+         "job array (a task per run) on a cluster"));
+  v->addWidget(executor_);
+  executor_pages_ = new QStackedWidget(group);
+
+  auto* local = new QWidget(executor_pages_);
+  auto* lf = new QFormLayout(local);
+  lf->setContentsMargins(0, 2, 0, 0);
+  jobs_ = new QSpinBox(local);
+  jobs_->setObjectName("studyJobs");
+  jobs_->setRange(1, 256);
+  jobs_->setValue(study::available_cores());
+  jobs_->setToolTip(
+      tr("Runs at the same time (default: one per core). Each gets "
+         "OMP_NUM_THREADS = cores / runs, so that together they do not "
+         "oversubscribe the machine; study.md says how many ran at once."));
+  lf->addRow(tr("Runs at once"), jobs_);
+  jobs_hint_ = new QLabel(local);
+  jobs_hint_->setObjectName("studyJobsHint");
+  jobs_hint_->setWordWrap(true);
+  jobs_hint_->setStyleSheet("color: #666;");
+  lf->addRow(jobs_hint_);
+  executor_pages_->addWidget(local);
+
+  auto* slurm = new QWidget(executor_pages_);
+  auto* sf = new QFormLayout(slurm);
+  sf->setContentsMargins(0, 2, 0, 0);
+  sf->setVerticalSpacing(2);
+  auto line = [&](const char* name, const QString& placeholder, const QString& tip) {
+    auto* e = new QLineEdit(slurm);
+    e->setObjectName(QString("study:") + name);
+    e->setPlaceholderText(placeholder);
+    e->setToolTip(tip);
+    return e;
+  };
+  folder_ = line("folder", tr("on a file system the nodes share"),
+                 tr("Study folder: case.json, runs/ (each task's input and output), study.csv, "
+                    "study.md. The cluster's nodes must see it under the same path."));
+  browse_ = new QPushButton(tr("..."), slurm);
+  browse_->setObjectName("studyBrowse");
+  browse_->setFixedWidth(28);
+  connect(browse_, &QPushButton::clicked, this, [this] {
+    const QString d =
+        QFileDialog::getExistingDirectory(this, tr("Study folder (shared)"), folder_->text());
+    if (!d.isEmpty()) folder_->setText(d);
+  });
+  auto* folder_row = new QHBoxLayout;
+  folder_row->addWidget(folder_, 1);
+  folder_row->addWidget(browse_);
+  sf->addRow(tr("Folder"), folder_row);
+  partition_ = line("partition", tr("cluster default"), tr("sbatch --partition"));
+  sf->addRow(tr("Partition"), partition_);
+  time_limit_ = line("time", tr("partition default"),
+                     tr("sbatch --time per run: minutes, H:MM:SS or D-HH:MM"));
+  sf->addRow(tr("Time limit"), time_limit_);
+  memory_ = line("memory", tr("cluster default"), tr("sbatch --mem per run, e.g. 2G"));
+  sf->addRow(tr("Memory"), memory_);
+  sbatch_ = line("sbatch", tr("e.g. --account=proj --qos=short"),
+                 tr("Further sbatch options, separated by spaces, passed as they are"));
+  sf->addRow(tr("sbatch"), sbatch_);
+  remote_ = line("remote", tr("this program's path"),
+                 tr("shellsph as the nodes see it (default: the path of the one running here)"));
+  sf->addRow(tr("Executable"), remote_);
+  tasks_ = new QSpinBox(slurm);
+  tasks_->setObjectName("study:tasks");
+  tasks_->setRange(0, 100000);
+  tasks_->setSpecialValueText(tr("no limit"));
+  tasks_->setToolTip(tr("Array tasks running at once (sbatch --array=...%N)"));
+  sf->addRow(tr("Tasks at once"), tasks_);
+  executor_pages_->addWidget(slurm);
+  v->addWidget(executor_pages_);
+
+  connect(executor_, &QComboBox::currentIndexChanged, this, [this](int i) {
+    executor_pages_->setCurrentIndex(i);
+    updateExecutorHint();
+  });
+  connect(jobs_, &QSpinBox::valueChanged, this, [this] { updateExecutorHint(); });
+  updateExecutorHint();
+  return group;
+}
+
+void StudyPanel::updateExecutorHint() {
+  const int cores = study::available_cores();
+  const int jobs = jobs_->value();
+  jobs_hint_->setText(
+      tr("%1 cores: OMP_NUM_THREADS=%2 per run%3")
+          .arg(cores)
+          .arg(study::threads_per_run(jobs, cores))
+          .arg(jobs > 1 ? tr("; wall times are measured with %1 runs sharing the machine").arg(jobs)
+                        : QString()));
+}
+
+QWidget* StudyPanel::executorField(const QString& name) const {
+  if (name == "jobs") return jobs_;
+  if (name == "folder") return folder_;
+  if (name == "partition") return partition_;
+  if (name == "time") return time_limit_;
+  if (name == "memory") return memory_;
+  if (name == "sbatch") return sbatch_;
+  if (name == "remote") return remote_;
+  if (name == "tasks") return tasks_;
+  return nullptr;
+}
+
+StudyExecution StudyPanel::execution() const {
+  StudyExecution e;
+  e.executor =
+      study::executor_from_name(executor_->currentData().toString().toStdString(), "Run on");
+  if (e.executor == study::ExecutorKind::Local) {
+    e.jobs = jobs_->value();
+    return e;
+  }
+  e.jobs = tasks_->value();
+  e.folder = folder_->text().trimmed();
+  e.slurm.partition = partition_->text().trimmed().toStdString();
+  e.slurm.time_limit = time_limit_->text().trimmed().toStdString();
+  e.slurm.memory = memory_->text().trimmed().toStdString();
+  e.slurm.executable = remote_->text().trimmed().toStdString();
+  for (const QString& opt : sbatch_->text().split(' ', Qt::SkipEmptyParts)) {
+    if (!opt.startsWith('-'))
+      throw InputError("sbatch options", "'" + opt.toStdString() +
+                                             "' is not an sbatch option (must start with '-', "
+                                             "e.g. --account=proj)");
+    e.slurm.extra.push_back(opt.toStdString());
+  }
+  e.slurm.poll_s = 2;
+  return e;
 }
 
 void StudyPanel::addPreset(QWidget* parent, QGridLayout* grid, const QString& path,
@@ -247,6 +404,7 @@ bool StudyPanel::startStudy(QString* error) {
   try {
     if (!blocked_.isEmpty()) throw std::runtime_error(blocked_.toStdString());
     const std::vector<study::Variation> vars = variations();
+    controller_->setExecution(execution());
     if (controller_->start(case_, vars, timeout_->value(), &msg)) {
       study_case_ = case_;
       showError({});
@@ -263,7 +421,9 @@ bool StudyPanel::startStudy(QString* error) {
 
 void StudyPanel::stopStudy() {
   controller_->stop();
-  status_->setText(tr("Stopping: the running child process is killed..."));
+  status_->setText(
+      tr("Stopping: the running runs are killed (on Slurm: the job array is "
+         "cancelled)..."));
 }
 
 void StudyPanel::showError(const QString& text) {
@@ -289,9 +449,13 @@ void StudyPanel::updateButtons() {
     p.values->setEnabled(!busy && p.check->isChecked());
   }
   extra_->setReadOnly(busy);
+  executor_->setEnabled(!busy);
+  executor_pages_->setEnabled(!busy);
 }
 
 void StudyPanel::onStarted(int count) {
+  running_.clear();
+  run_total_ = count;
   progress_->setFormat(tr("%v of %m runs"));
   progress_->setRange(0, count);
   progress_->setValue(0);
@@ -303,10 +467,30 @@ void StudyPanel::onStarted(int count) {
 }
 
 void StudyPanel::onRunStarted(int index, int count, const QString& what) {
-  status_->setText(tr("Run %1 of %2: %3").arg(index + 1).arg(count).arg(what));
+  running_.insert(index);
+  run_total_ = count;
+  last_what_ = what;
+  showRunning();
 }
 
-void StudyPanel::onRowFinished() {
+void StudyPanel::showRunning() {
+  if (running_.empty()) return;
+  if (running_.size() == 1) {
+    status_->setText(
+        tr("Run %1 of %2: %3").arg(*running_.begin() + 1).arg(run_total_).arg(last_what_));
+    return;
+  }
+  QStringList numbers;
+  for (const int i : running_) numbers << QString::number(i + 1);
+  status_->setText(tr("Runs %1 of %2 running (%3 at once)")
+                       .arg(numbers.join(", "))
+                       .arg(run_total_)
+                       .arg(running_.size()));
+}
+
+void StudyPanel::onRowFinished(int index) {
+  running_.erase(index);
+  showRunning();
   progress_->setValue(int(controller_->study().rows.size()));
   rebuildTable();
   rebuildPlot();
@@ -317,9 +501,12 @@ void StudyPanel::onFinished(bool stopped, const QString& error) {
   int ok = 0;
   for (const auto& r : rows) ok += r.status == "converged" || r.status == "completed";
   if (!error.isEmpty()) showError(error);
+  running_.clear();
+  const QString how = QString::fromStdString(controller_->study().execution);
   status_->setText(
-      stopped ? tr("Stopped after %1 of %2 runs.").arg(rows.size()).arg(controller_->runCount())
-              : tr("Done: %1 runs, %2 succeeded.").arg(rows.size()).arg(ok));
+      (stopped ? tr("Stopped after %1 of %2 runs.").arg(rows.size()).arg(controller_->runCount())
+               : tr("Done: %1 runs, %2 succeeded.").arg(rows.size()).arg(ok)) +
+      (how.isEmpty() ? QString() : tr(" Executed: %1.").arg(how)));
   progress_->setValue(int(rows.size()));
   rebuildTable();
   rebuildPlot();

@@ -5,12 +5,15 @@
 // study.png) growing as each run finishes, the table of runs, and the export of study.csv,
 // study.md and study.png. The runs go through StudyController (worker thread, child processes).
 #include <QWidget>
+#include <set>
 #include <vector>
 
 #include "core/model/case.hpp"
 #include "core/study/plan.hpp"
 
 class QCheckBox;
+class QComboBox;
+class QSpinBox;
 class QDoubleSpinBox;
 class QGridLayout;
 class QLabel;
@@ -25,6 +28,7 @@ namespace shellsph::desktop {
 
 class PlotWidget;
 class StudyController;
+struct StudyExecution;
 
 class StudyPanel : public QWidget {
   Q_OBJECT
@@ -41,6 +45,14 @@ class StudyPanel : public QWidget {
 
   // The variations the controls describe. Throws InputError (path "vary") naming the line.
   std::vector<study::Variation> variations() const;
+  // Where the runs go, from the "Run on" controls (executor, runs at once, Slurm options).
+  // Throws InputError naming the control when an entry is not allowed.
+  StudyExecution execution() const;
+  // The executor choice (item data: the core's executor names) and the controls of each:
+  // "jobs" (local runs at once), "folder", "partition", "time", "memory", "sbatch", "remote",
+  // "tasks" (Slurm tasks at once); nullptr for another name.
+  QComboBox* executorBox() const { return executor_; }
+  QWidget* executorField(const QString& name) const;
   // Start with the current controls; false with the message shown (and in `error`).
   bool startStudy(QString* error = nullptr);
   void stopStudy();
@@ -68,6 +80,8 @@ class StudyPanel : public QWidget {
     QLineEdit* values = nullptr;
   };
   QWidget* createControls();
+  QWidget* createExecutorControls(QWidget* parent);
+  void updateExecutorHint();
   void addPreset(QWidget* parent, QGridLayout* grid, const QString& path, const QString& label,
                  const QString& tip);
   void fillPresets(const Case& c);
@@ -75,7 +89,8 @@ class StudyPanel : public QWidget {
   void updateButtons();
   void onStarted(int count);
   void onRunStarted(int index, int count, const QString& what);
-  void onRowFinished();
+  void onRowFinished(int index);
+  void showRunning();
   void onFinished(bool stopped, const QString& error);
   // Results (study_panel_results.cpp)
   void rebuildTable();
@@ -90,6 +105,21 @@ class StudyPanel : public QWidget {
   std::vector<Preset> presets_;
   QPlainTextEdit* extra_ = nullptr;
   QDoubleSpinBox* timeout_ = nullptr;
+  QComboBox* executor_ = nullptr;
+  QStackedWidget* executor_pages_ = nullptr;
+  QSpinBox* jobs_ = nullptr;
+  QLabel* jobs_hint_ = nullptr;
+  QLineEdit* folder_ = nullptr;
+  QLineEdit* partition_ = nullptr;
+  QLineEdit* time_limit_ = nullptr;
+  QLineEdit* memory_ = nullptr;
+  QLineEdit* sbatch_ = nullptr;
+  QLineEdit* remote_ = nullptr;
+  QSpinBox* tasks_ = nullptr;
+  QPushButton* browse_ = nullptr;
+  std::set<int> running_;  // indices of the runs going on
+  QString last_what_;      // the assignments of the run started last
+  int run_total_ = 0;
   QPushButton* start_ = nullptr;
   QPushButton* stop_ = nullptr;
   QPushButton* export_ = nullptr;
