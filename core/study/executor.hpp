@@ -53,10 +53,14 @@ ChildSpec run_spec(const StudyPlan& plan, const std::string& dir, const Combinat
 StudyRow row_from_child(const ChildSpec& spec, const ChildOutcome& o,
                         std::vector<std::string> values);
 
+// The "Executed: ..." sentence of study.md for these settings and this record.
+std::string execution_text(const RunnerSettings& rs, const StudyRecord& rec);
+
 // This machine's host name ("" if unknown).
 std::string host_name();
 
 void run_local(StudyRun& run, int jobs, int threads);
-void run_slurm(StudyRun& run, StudyRecord& record);
+// `settings` are the effective ones (a resume fills in the recorded Slurm options).
+void run_slurm(StudyRun& run, StudyRecord& record, const RunnerSettings& settings);
 
 }  // namespace shellsph::study::detail

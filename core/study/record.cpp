@@ -69,6 +69,9 @@ void write_record(const std::string& dir, const StudyRecord& r) {
   Json jobs = Json::array();
   for (const SlurmJob& s : r.slurm_jobs) jobs.push_back({{"id", s.id}, {"runs", s.runs}});
   j["slurm_jobs"] = jobs;
+  j["slurm"] = {{"partition", r.slurm.partition},   {"time_limit", r.slurm.time_limit},
+                {"memory", r.slurm.memory},         {"extra", r.slurm.extra},
+                {"executable", r.slurm.executable}, {"poll_s", r.slurm.poll_s}};
   write_text_atomically(record_path(dir), json_support::pretty(j) + "\n");
 }
 

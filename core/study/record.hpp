@@ -9,6 +9,7 @@
 #include <vector>
 
 #include "core/study/plan.hpp"
+#include "core/study/runner.hpp"
 #include "core/study/table.hpp"
 
 namespace shellsph::study {
@@ -27,6 +28,7 @@ struct StudyRecord {
   int threads = 1;       // OMP_NUM_THREADS of each run
   double timeout_s = 0;  // study --timeout
   std::vector<SlurmJob> slurm_jobs;
+  SlurmOptions slurm;  // the sbatch options of the submissions (a resume reuses them)
 };
 
 std::string record_path(const std::string& dir);

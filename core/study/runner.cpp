@@ -78,29 +78,6 @@ void remove_row_records(const std::string& dir) {
   for (const std::string& n : names) std::remove((dir + "/runs/" + n).c_str());
 }
 
-std::string execution_text(const RunnerSettings& rs, const StudyRecord& rec) {
-  const std::string threads = "OMP_NUM_THREADS=" + std::to_string(rec.threads);
-  if (rs.executor == ExecutorKind::Local) {
-    const std::string host = detail::host_name();
-    if (rec.jobs <= 1)
-      return "local executor" + (host.empty() ? "" : " on " + host) + ", one run at a time, " +
-             threads;
-    return "local executor" + (host.empty() ? "" : " on " + host) + ", up to " +
-           std::to_string(rec.jobs) + " runs at once, " + threads + " each (" +
-           std::to_string(available_cores()) +
-           " cores): a run's wall time was measured beside the other runs (study.csv, "
-           "concurrent_runs)";
-  }
-  std::string jobs;
-  for (const SlurmJob& j : rec.slurm_jobs) jobs += (jobs.empty() ? "" : ", ") + j.id;
-  std::string text = "Slurm job array" + std::string(rec.slurm_jobs.size() > 1 ? "s " : " ") + jobs;
-  if (!rs.slurm.partition.empty()) text += " (partition " + rs.slurm.partition + ")";
-  text += ", one task per run with " + std::to_string(rec.threads) + " CPU" +
-          (rec.threads > 1 ? "s" : "") + " and " + threads;
-  if (rec.jobs > 0) text += ", at most " + std::to_string(rec.jobs) + " tasks at once";
-  return text + " (study.csv: job, node)";
-}
-
 }  // namespace
 
 const std::vector<std::string>& executor_names() {
@@ -133,6 +110,29 @@ int threads_per_run(int jobs, int cores) {
 }
 
 namespace detail {
+
+std::string execution_text(const RunnerSettings& rs, const StudyRecord& rec) {
+  const std::string threads = "OMP_NUM_THREADS=" + std::to_string(rec.threads);
+  if (rs.executor == ExecutorKind::Local) {
+    const std::string host = host_name();
+    if (rec.jobs <= 1)
+      return "local executor" + (host.empty() ? "" : " on " + host) + ", one run at a time, " +
+             threads;
+    return "local executor" + (host.empty() ? "" : " on " + host) + ", up to " +
+           std::to_string(rec.jobs) + " runs at once, " + threads + " each (" +
+           std::to_string(available_cores()) +
+           " cores): a run's wall time was measured beside the other runs (study.csv, "
+           "concurrent_runs)";
+  }
+  std::string jobs;
+  for (const SlurmJob& j : rec.slurm_jobs) jobs += (jobs.empty() ? "" : ", ") + j.id;
+  std::string text = "Slurm job array" + std::string(rec.slurm_jobs.size() > 1 ? "s " : " ") + jobs;
+  if (!rs.slurm.partition.empty()) text += " (partition " + rs.slurm.partition + ")";
+  text += ", one task per run with " + std::to_string(rec.threads) + " CPU" +
+          (rec.threads > 1 ? "s" : "") + " and " + threads;
+  if (rec.jobs > 0) text += ", at most " + std::to_string(rec.jobs) + " tasks at once";
+  return text + " (study.csv: job, node)";
+}
 
 std::string host_name() {
   char buf[256] = {};
@@ -244,10 +244,24 @@ Study run_study(const StudyPlan& given, const RunnerSettings& rs, StudyObserver*
 
   const int cores = available_cores();
   const bool local = rs.executor == ExecutorKind::Local;
-  const int jobs = local ? (rs.jobs > 0 ? rs.jobs : cores) : std::max(0, rs.jobs);
-  const int threads = rs.threads_per_run > 0 ? rs.threads_per_run
-                      : local                ? threads_per_run(jobs, cores)
-                                             : 1;
+  // A resume keeps what the study was started with unless told otherwise.
+  RunnerSettings effective = rs;
+  const bool same_executor = rs.resume && rec.executor == executor_name(rs.executor);
+  if (same_executor && rs.jobs == 0) effective.jobs = rec.jobs;
+  if (same_executor && rs.threads_per_run == 0) effective.threads_per_run = rec.threads;
+  if (rs.resume && rs.timeout_s <= 0) effective.timeout_s = rec.timeout_s;
+  const SlurmOptions& so = rs.slurm;
+  if (same_executor && so.partition.empty() && so.time_limit.empty() && so.memory.empty() &&
+      so.extra.empty() && so.executable.empty()) {
+    effective.slurm = rec.slurm;
+    effective.slurm.poll_s = so.poll_s;
+    effective.slurm.grace_s = so.grace_s;
+  }
+  const int jobs =
+      local ? (effective.jobs > 0 ? effective.jobs : cores) : std::max(0, effective.jobs);
+  const int threads = effective.threads_per_run > 0 ? effective.threads_per_run
+                      : local                       ? threads_per_run(jobs, cores)
+                                                    : 1;
   const std::vector<SlurmJob> earlier_jobs = rs.resume ? rec.slurm_jobs : std::vector<SlurmJob>{};
   rec.plan = plan;
   rec.case_name = s.case_name;
@@ -255,11 +269,12 @@ Study run_study(const StudyPlan& given, const RunnerSettings& rs, StudyObserver*
   rec.executor = executor_name(rs.executor);
   rec.jobs = jobs;
   rec.threads = threads;
-  rec.timeout_s = rs.timeout_s;
+  rec.timeout_s = effective.timeout_s;
   rec.slurm_jobs = local ? std::vector<SlurmJob>{} : earlier_jobs;
-  s.execution = execution_text(rs, rec);
+  rec.slurm = effective.slurm;
+  s.execution = detail::execution_text(effective, rec);
 
-  detail::StudyRun run(plan, rs, observer, std::move(s));
+  detail::StudyRun run(plan, effective, observer, std::move(s));
   std::size_t recorded = 0;
   if (rs.resume) {
     for (std::size_t i = 0; i < run.count(); ++i) {
@@ -273,8 +288,8 @@ Study run_study(const StudyPlan& given, const RunnerSettings& rs, StudyObserver*
   if (local) {
     detail::run_local(run, jobs, threads);
   } else {
-    detail::run_slurm(run, rec);
-    run.study().execution = execution_text(rs, rec);
+    detail::run_slurm(run, rec, effective);
+    run.study().execution = detail::execution_text(effective, rec);
   }
   write_study_tables(run.study(), dir);
   return run.study();

@@ -229,9 +229,8 @@ void query_accounting(const std::vector<std::string>& job_ids, const std::string
   }
 }
 
-std::string submit(StudyRun& run, StudyRecord& record, const std::string& dir,
-                   const std::vector<int>& runs) {
-  const RunnerSettings& rs = run.settings();
+std::string submit(StudyRun& run, StudyRecord& record, const RunnerSettings& rs,
+                   const std::string& dir, const std::vector<int>& runs) {
   const std::string exe = rs.slurm.executable.empty() ? rs.executable : rs.slurm.executable;
   write_text_atomically(dir + "/slurm_array.sh", batch_script(exe, dir));
   ::chmod((dir + "/slurm_array.sh").c_str(), 0755);
@@ -249,6 +248,7 @@ std::string submit(StudyRun& run, StudyRecord& record, const std::string& dir,
   }
   record.slurm_jobs.push_back({id, runs});
   write_record(dir, record);  // before following: a resume finds the array
+  run.study().execution = execution_text(rs, record);
   run.note("submitted Slurm job array " + id + " (" + std::to_string(runs.size()) + " task" +
            (runs.size() > 1 ? "s" : "") + ", --array=" + array_spec(runs, record.jobs) + ")");
   return id;
@@ -256,8 +256,7 @@ std::string submit(StudyRun& run, StudyRecord& record, const std::string& dir,
 
 }  // namespace
 
-void run_slurm(StudyRun& run, StudyRecord& record) {
-  const RunnerSettings& rs = run.settings();
+void run_slurm(StudyRun& run, StudyRecord& record, const RunnerSettings& rs) {
   const SlurmOptions& o = rs.slurm;
   const std::string dir = absolute_dir(run.dir());
   // The newest job holding each run.
@@ -309,7 +308,7 @@ void run_slurm(StudyRun& run, StudyRecord& record) {
       }());
   }
   if (!to_submit.empty() && !run.stop_requested()) {
-    submit(run, record, dir, to_submit);
+    submit(run, record, rs, dir, to_submit);
     refresh_jobs();
   }
 

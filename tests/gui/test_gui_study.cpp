@@ -7,6 +7,7 @@
 #include <QAction>
 #include <QApplication>
 #include <QCheckBox>
+#include <QComboBox>
 #include <QDir>
 #include <QDockWidget>
 #include <QFile>
@@ -16,12 +17,14 @@
 #include <QLineEdit>
 #include <QPlainTextEdit>
 #include <QSignalSpy>
+#include <QSpinBox>
 #include <QStandardPaths>
 #include <QTableWidget>
 #include <QTemporaryDir>
 #include <QTest>
 #include <cmath>
 
+#include "core/study/runner.hpp"
 #include "tests/gui/gui_test_support.hpp"
 #include "ui/desktop/file_io.hpp"
 #include "ui/desktop/main_window.hpp"
@@ -41,6 +44,25 @@ const QString kPlate = QString(SHELLSPH_SOURCE_DIR) + "/cases/clamped_plate.json
 QString out_dir() {
   const QByteArray d = qgetenv("SHELLSPH_SCREENSHOT_DIR");
   return d.isEmpty() ? QDir::currentPath() : QString::fromLocal8Bit(d);
+}
+
+// Chooses the executor by its core name ("local", "slurm").
+void choose_executor(StudyPanel* p, const char* name) {
+  const int i = p->executorBox()->findData(QString(name));
+  QVERIFY2(i >= 0, name);
+  p->executorBox()->setCurrentIndex(i);
+}
+
+void set_text(StudyPanel* p, const char* field, const QString& text) {
+  auto* e = qobject_cast<QLineEdit*>(p->executorField(field));
+  QVERIFY2(e, field);
+  e->setText(text);
+}
+
+QStringList read_lines(const QString& path) {
+  QFile f(path);
+  if (!f.open(QIODevice::ReadOnly)) return {};
+  return QString::fromUtf8(f.readAll()).split('\n', Qt::SkipEmptyParts);
 }
 
 // Ticks exactly the given presets with these values, clears the free lines.
@@ -180,6 +202,16 @@ class TestGuiStudy : public QObject {
     QVERIFY(finished.wait(300000));
     QVERIFY(!p->controller()->isBusy());
     QVERIFY(w.action("run")->isEnabled());
+    // The default executor: this computer, one run per core, said in the study and the panel.
+    const int cores = study::available_cores();
+    const std::string& how = p->controller()->study().execution;
+    QVERIFY2(how.find(cores > 1 ? "up to " + std::to_string(cores) + " runs at once"
+                                : std::string("one run at a time")) != std::string::npos,
+             how.c_str());
+    QVERIFY2(qobject_cast<QLabel*>(p->findChild<QLabel*>("studyStatus"))
+                 ->text()
+                 .contains("Executed: local"),
+             qPrintable(p->findChild<QLabel*>("studyStatus")->text()));
     // Live: after the k-th run the table has k rows and the diagram k points.
     QCOMPARE(rows_seen, (std::vector<int>{1, 2, 3, 4}));
     QCOMPARE(points_seen, (std::vector<int>{1, 2, 3, 4}));
@@ -239,6 +271,121 @@ class TestGuiStudy : public QObject {
     QVERIFY(lines[0].startsWith("discretisation.spacing,analysis.static_method,"));
     QVERIFY(!QImage(d.filePath("study.png")).isNull());
     QVERIFY(load_case(d.filePath("case.json")).name == "clamped_plate");
+  }
+
+  // The Run-on box: the core's executors, local by default with one run per core and the
+  // threads each gets; Slurm needs a (shared) study folder and real sbatch options, refused
+  // before anything runs with the control named.
+  void executorControls() {
+    MainWindow w;
+    w.setConfirmOnClose(false);
+    QString error;
+    QVERIFY2(w.openFile(kPlate, &error), qPrintable(error));
+    w.resize(1600, 1000);
+    w.show();
+    QVERIFY(QTest::qWaitForWindowExposed(&w));
+    w.studyDock()->raise();
+    StudyPanel* p = w.studyPanel();
+    QComboBox* box = p->executorBox();
+    QCOMPARE(box->count(), int(study::executor_names().size()));
+    for (int i = 0; i < box->count(); ++i)
+      QCOMPARE(box->itemData(i).toString().toStdString(), study::executor_names()[std::size_t(i)]);
+    QCOMPARE(box->currentData().toString(), QString("local"));
+    auto* jobs = qobject_cast<QSpinBox*>(p->executorField("jobs"));
+    QVERIFY(jobs && jobs->isVisibleTo(p));
+    QCOMPARE(jobs->value(), study::available_cores());
+    jobs->setValue(1);
+    const QString hint = p->findChild<QLabel*>("studyJobsHint")->text();
+    QVERIFY2(hint.contains(QString("OMP_NUM_THREADS=%1").arg(study::available_cores())),
+             qPrintable(hint));
+    QCOMPARE(p->execution().jobs, 1);
+
+    choose_executor(p, "slurm");
+    QVERIFY(!jobs->isVisibleTo(p));
+    QVERIFY(p->executorField("folder")->isVisibleTo(p));
+    choose(p, {{"discretisation.spacing", "0.125,0.0625"}});
+    QSignalSpy started(p->controller(), &StudyController::started);
+    QVERIFY(!p->startStudy(&error));
+    QVERIFY2(error.contains("study folder") && error.contains("share"), qPrintable(error));
+    QTemporaryDir shared;
+    set_text(p, "folder", shared.filePath("plate"));
+    set_text(p, "sbatch", "--account=proj qos=short");
+    QVERIFY(!p->startStudy(&error));
+    QVERIFY2(error.contains("'qos=short' is not an sbatch option"), qPrintable(error));
+    QCOMPARE(started.count(), 0);
+    set_text(p, "partition", "short");
+    set_text(p, "time", "30");
+    set_text(p, "memory", "2G");
+    set_text(p, "sbatch", "--account=proj  --qos=short");
+    qobject_cast<QSpinBox*>(p->executorField("tasks"))->setValue(3);
+    const StudyExecution e = p->execution();
+    QVERIFY(e.executor == study::ExecutorKind::Slurm);
+    QCOMPARE(e.jobs, 3);
+    QCOMPARE(e.folder, shared.filePath("plate"));
+    QCOMPARE(e.slurm.partition, std::string("short"));
+    QCOMPARE(e.slurm.time_limit, std::string("30"));
+    QCOMPARE(e.slurm.memory, std::string("2G"));
+    QCOMPARE(e.slurm.extra, (std::vector<std::string>{"--account=proj", "--qos=short"}));
+    QTest::qWait(200);
+    const QString shot = QDir(out_dir()).filePath("gui_study_slurm.png");
+    QVERIFY(w.grab().save(shot));
+    qInfo("screenshot: %s", qPrintable(shot));
+  }
+
+  // The Slurm path of the panel end to end with stand-ins for sbatch/squeue/scancel/sacct
+  // (tests/gui/fake_slurm: they run the array's tasks on this machine, as a node would); the
+  // real cluster is tests/study/test_slurm_study.sh. The panel's options reach sbatch, the rows
+  // come from the tasks' records in the shared folder, with their job and node.
+  void slurmStudyThroughStandInCommands() {
+    QTemporaryDir state, shared;
+    const QByteArray old_path = qgetenv("PATH");
+    qputenv("PATH", QByteArray(SHELLSPH_SOURCE_DIR "/tests/gui/fake_slurm:") + old_path);
+    qputenv("FAKE_SLURM_STATE", state.path().toLocal8Bit());
+    MainWindow w;
+    w.setConfirmOnClose(false);
+    QString error;
+    QVERIFY2(w.openFile(kPlate, &error), qPrintable(error));
+    w.show();
+    StudyPanel* p = w.studyPanel();
+    choose(p, {{"discretisation.spacing", "0.125,0.0625"}, {"analysis.static_method", "implicit"}});
+    choose_executor(p, "slurm");
+    const QString folder = shared.filePath("plate");
+    set_text(p, "folder", folder);
+    set_text(p, "partition", "debug");
+    set_text(p, "time", "5");
+    set_text(p, "memory", "1G");
+    set_text(p, "sbatch", "--account=test");
+    QSignalSpy finished(p, &StudyPanel::studyFinished);
+    QSignalSpy notes(p->controller(), &StudyController::note);
+    QVERIFY2(p->startStudy(&error), qPrintable(error));
+    QVERIFY(finished.wait(240000));
+    qputenv("PATH", old_path);
+    const QStringList args = read_lines(state.filePath("sbatch.args"));
+    for (const QString& a :
+         {QString("--partition=debug"), QString("--time=5"), QString("--mem=1G"),
+          QString("--account=test"), QString("--array=1-2"), QString("--cpus-per-task=1"),
+          "--chdir=" + QFileInfo(folder).absoluteFilePath()})
+      QVERIFY2(args.contains(a), qPrintable(a + " not in " + args.join(' ')));
+    bool submitted = false;
+    for (const auto& n : notes)
+      submitted |= n.at(0).toString().contains("submitted Slurm job array 77");
+    QVERIFY(submitted);
+    const study::Study& s = p->controller()->study();
+    QCOMPARE(int(s.rows.size()), 2);
+    for (int r = 0; r < 2; ++r) {
+      const study::StudyRow& row = s.rows[std::size_t(r)];
+      QCOMPARE(row.status, std::string("converged"));
+      QCOMPARE(row.job, "77_" + std::to_string(r + 1));
+      QCOMPARE(row.node, std::string("fakenode"));
+      QVERIFY(row.quantities.at(0).measured);
+      QVERIFY(row.quantities.at(0).rel_error <
+              (r == 0 ? 0.05 : 0.01));  // as studyFillsTableAndDiagram
+    }
+    QCOMPARE(p->table()->rowCount(), 2);
+    QVERIFY(QFile::exists(folder + "/study.json"));
+    QCOMPARE(read_lines(folder + "/study.csv").size(), 3);  // written in the shared folder
+    QVERIFY(QFile::exists(folder + "/runs/run_002.row.json"));
+    QVERIFY2(s.execution.find("Slurm job array 77") != std::string::npos, s.execution.c_str());
   }
 
   // Stop during a run: the child is killed, the study ends early, the panel is idle again.

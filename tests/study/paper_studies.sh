@@ -11,7 +11,8 @@ mkdir -p "$OUT"
 # The cone case has reference curves only; the study measures the peak pull force of the first
 # 0.5 ms against the indicative axisymmetric value of benchmarks.md section 4 (top radially free).
 CONE_REF='references.0={"name":"peak pull force","probe":"top","component":"fz","measure":"min","window_from":0,"window_to":0.0005,"expected":-244740,"tolerance":0.1,"source":"benchmarks.md section 4: indicative axisymmetric computation, top radially free"}'
-study() { local name=$1; shift; echo "study $name"; "$EXE" study "$@" -o "$OUT/$name" > "$OUT/$name.txt" 2>&1; }
+# One run at a time, one thread each: the wall times are those of a run alone.
+study() { local name=$1; shift; echo "study $name"; "$EXE" study "$@" --jobs 1 --threads 1 -o "$OUT/$name" > "$OUT/$name.txt" 2>&1; }
 study plate cases/clamped_plate.json --vary discretisation.spacing=0.125,0.0625,0.03125,0.025
 study roof cases/scordelis_lo_roof.json --vary discretisation.spacing=1.0,0.7,0.5,0.35
 study cap cases/spherical_cap.json --vary discretisation.spacing=0.04,0.02,0.01,0.005
