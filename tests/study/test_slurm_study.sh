@@ -7,8 +7,8 @@
 #   A  three runs of the clamped plate as one job array (at most 2 tasks at once): the slowest
 #      run is cancelled with scancel while it runs; the table has two converged rows with the
 #      reference error and one "cancelled" row, each with its Slurm job and node.
-#   B  the submitting process is killed (SIGKILL) while its array runs; `--resume` follows the
-#      same array (no second submission) and does not rerun the run that had finished.
+#   B  the submitting process is killed (SIGKILL) while its array is queued; `--resume` follows
+#      the same array (no second submission) and does not rerun the run that had finished.
 #   C  a wrong executable path on the nodes (--remote-executable): the task fails and its row
 #      says so, with the task's own output.
 #
@@ -40,7 +40,7 @@ fi
 daemon() {  # the path of a daemon or client, "" if missing
   command -v "$1" 2>/dev/null || { [[ -x /usr/sbin/$1 ]] && echo "/usr/sbin/$1"; }
 }
-for p in munged munge unmunge slurmctld slurmd sbatch squeue scancel sinfo; do
+for p in munged munge unmunge slurmctld slurmd sbatch squeue scancel scontrol sinfo; do
   [[ -n $(daemon "$p") ]] || skip "$p not found (Debian packages slurm-wlm and munge, see .ci/setup.sh)"
 done
 
@@ -70,6 +70,9 @@ trap cleanup EXIT
 trap 'exit 1' INT TERM
 
 mkdir -p "$work"/{munge,state,spool,log}
+# Each daemon runs under `timeout`, so that none outlives the test even when the test itself is
+# killed (CTest's timeout) before its cleanup runs; `timeout` passes our TERM on to the daemon.
+life=${SHELLSPH_SLURM_TEST_LIFE:-290}
 chmod 700 "$work/munge"
 
 # Free TCP ports on the loopback interface for slurmctld and slurmd.
@@ -81,7 +84,7 @@ while ! { port_free "$base" && port_free $((base + 1)); }; do base=$((base + 2))
 dd if=/dev/urandom of="$work/munge/munge.key" bs=1024 count=1 status=none
 chmod 400 "$work/munge/munge.key"
 sock="$work/munge/munge.socket"
-"$(daemon munged)" -F -f --socket="$sock" --key-file="$work/munge/munge.key" --pid-file="$work/munge/munged.pid" \
+timeout "$life" "$(daemon munged)" -F -f --socket="$sock" --key-file="$work/munge/munge.key" --pid-file="$work/munge/munged.pid" \
   --seed-file="$work/munge/munged.seed" --log-file="$work/log/munged.log" >"$work/log/munged.out" 2>&1 &
 pids+=($!)
 for _ in $(seq 1 50); do
@@ -128,9 +131,9 @@ InactiveLimit=0
 NodeName=$host NodeAddr=127.0.0.1 CPUs=$cpus RealMemory=1000 State=UNKNOWN
 PartitionName=debug Nodes=$host Default=YES MaxTime=INFINITE State=UP
 EOF
-"$(daemon slurmctld)" -D -i -f "$SLURM_CONF" >"$work/log/slurmctld.out" 2>&1 &
+timeout "$life" "$(daemon slurmctld)" -D -i -f "$SLURM_CONF" >"$work/log/slurmctld.out" 2>&1 &
 pids+=($!)
-"$(daemon slurmd)" -D -f "$SLURM_CONF" >"$work/log/slurmd.out" 2>&1 &
+timeout "$life" "$(daemon slurmd)" -D -N "$host" -f "$SLURM_CONF" >"$work/log/slurmd.out" 2>&1 &
 pids+=($!)
 state=""
 for _ in $(seq 1 150); do
@@ -242,26 +245,39 @@ near "run 2 deflection" "$(csv "$csv_a" 'centre deflection computed' 2)" -8.2151
 [[ -f $A/study.md && -s $A/runs/run_001.out && -s $A/runs/run_001.log ]] || fail "run files missing in $A"
 
 # ---- B: the submitting process dies; --resume follows the same array --------------------
+# The array is submitted held (--sbatch-option=--hold, which also checks that sbatch options pass
+# through): the test releases run 1, kills the submitting process once run 1 has finished, and
+# releases run 2 only when the resumed study follows the array, so that the resume finds one run
+# finished and one queued whatever the machine's speed.
 B="$work/study_b"
 "$exe" study "$plate" --set analysis.static_method=velocity_smoothing \
-  --vary 'discretisation.spacing=0.125,0.03125' --executor slurm --jobs 1 --poll 0.3 \
+  --vary 'discretisation.spacing=0.125,0.0625' --executor slurm --sbatch-option=--hold --poll 0.3 \
   -o "$B" >"$work/b.out" 2>"$work/b.err" &
 submitter=$!
+recorded_job() { sed -n 's/.*"id": "\([0-9]*\)".*/\1/p' "$B/study.json" 2>/dev/null; }
+wait_for 60 eval '[[ -n $(recorded_job) ]]' || fail "study B recorded no job array: $(tail -n 5 "$work/b.err")"
+job_b=$(recorded_job)
+check "B run 2 held" "$(squeue -h -r -j "$job_b" -o '%i %T %r' | grep "^${job_b}_2 ")" "${job_b}_2 PENDING JobHeldUser"
+scontrol release "${job_b}_1"
 wait_for 120 have_row "$B" 1 || fail "run 1 of study B did not finish: $(tail -n 5 "$work/b.err")"
-wait_for 60 task_running 2 || fail "run 2 of study B never ran"
 kill -9 "$submitter"
 wait "$submitter" 2>/dev/null
 submitter=""
-echo "killed the submitting process while run 2 runs"
-job_b=$(sed -n 's/.*"id": "\([0-9]*\)".*/\1/p' "$B/study.json")
-[[ -n $job_b ]] || fail "study.json records no job array: $(cat "$B/study.json")"
+echo "killed the submitting process after run 1; run 2 is held in the queue"
 row1=$(cksum <"$B/runs/run_001.row.json")
 out1=$(stat -c %Y.%s "$B/runs/run_001.out")
-"$exe" study --resume -o "$B" --poll 0.3 >"$work/b2.out" 2>"$work/b2.err"
+"$exe" study --resume -o "$B" --poll 0.3 >"$work/b2.out" 2>"$work/b2.err" &
+submitter=$!
+wait_for 60 grep -q "following Slurm job $job_b" "$work/b2.err" ||
+  fail "the resume does not follow job $job_b: $(cat "$work/b2.err")"
+scontrol release "${job_b}_2"
+for _ in $(seq 1 600); do kill -0 "$submitter" 2>/dev/null || break; sleep 0.2; done
+kill -0 "$submitter" 2>/dev/null && fail "the resumed study B did not finish: $(tail -n 5 "$work/b2.err")"
+wait "$submitter"
 rc=$?
+submitter=""
 [[ $rc -eq 0 ]] || fail "resume exit status $rc: $(tail -n 20 "$work/b2.err")"
 grep -q "resuming .*: 1 of 2 runs finished before" "$work/b2.err" || fail "no resume note: $(cat "$work/b2.err")"
-grep -q "following Slurm job $job_b" "$work/b2.err" || fail "the resume did not follow job $job_b: $(cat "$work/b2.err")"
 grep -q "submitted" "$work/b2.err" && fail "the resume submitted again: $(cat "$work/b2.err")"
 check "run 1 not rerun (record)" "$(cksum <"$B/runs/run_001.row.json")" "$row1"
 check "run 1 not rerun (output)" "$(stat -c %Y.%s "$B/runs/run_001.out")" "$out1"
@@ -270,7 +286,7 @@ check "study B rows" "$(($(wc -l <"$csv_b") - 1))" 2
 check "B run 1 status" "$(csv "$csv_b" status 1)" converged
 check "B run 2 status" "$(csv "$csv_b" status 2)" converged
 check "B run 2 job" "$(csv "$csv_b" job 2)" "${job_b}_2"
-check "B run 2 particles" "$(csv "$csv_b" particles 2)" 289
+check "B run 2 particles" "$(csv "$csv_b" particles 2)" 81
 check "B arrays" "$(grep -c '"id":' "$B/study.json")" 1
 
 # ---- C: a wrong executable path on the nodes -------------------------------------------

@@ -272,6 +272,10 @@ QWidget* StudyPanel::createExecutorControls(QWidget* parent) {
     updateExecutorHint();
   });
   connect(jobs_, &QSpinBox::valueChanged, this, [this] { updateExecutorHint(); });
+  // An error about these controls goes away once one of them is edited.
+  for (QLineEdit* e : {folder_, partition_, time_limit_, memory_, sbatch_, remote_})
+    connect(e, &QLineEdit::textEdited, this, [this] { showError({}); });
+  connect(executor_, &QComboBox::currentIndexChanged, this, [this] { showError({}); });
   updateExecutorHint();
   return group;
 }
