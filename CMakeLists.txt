@@ -29,6 +29,15 @@ if(SHELLSPH_CCACHE AND CCACHE_PROGRAM)
   set(CMAKE_CXX_COMPILER_LAUNCHER ${_ccache_launcher})
 endif()
 
+# Sanitizers (preset "asan"): e.g. -DSHELLSPH_SANITIZE=address,undefined instruments every
+# target of the project; UBSan findings abort (no recovery) so that a test fails on them.
+set(SHELLSPH_SANITIZE "" CACHE STRING "Comma-separated -fsanitize= list (empty: none)")
+if(SHELLSPH_SANITIZE)
+  add_compile_options(-fsanitize=${SHELLSPH_SANITIZE} -fno-omit-frame-pointer
+                      -fno-sanitize-recover=all)
+  add_link_options(-fsanitize=${SHELLSPH_SANITIZE})
+endif()
+
 # Warnings for project targets only (imported targets' headers are included as SYSTEM).
 add_library(shellsph_warnings INTERFACE)
 target_compile_options(shellsph_warnings INTERFACE -Wall -Wextra

@@ -77,17 +77,19 @@ void validate_geometry(const GeometrySpec& g) {
       positive(g.bottom_radius, p + "bottom_radius", "m");
       positive(g.top_radius, p + "top_radius", "m");
       positive(g.height, p + "height", "m");
-      require(g.portion == Portion::Full, p + "portion",
-              std::string("'") + to_string(g.portion) + "' is not allowed for a cone; use full");
+      require(g.portion == Portion::Full, p + "portion", [&] {
+        return std::string("'") + to_string(g.portion) + "' is not allowed for a cone; use full";
+      });
       break;
   }
   positive(g.thickness, p + "thickness", "m");
   const double limit = 0.5 * smallest_dimension(g);
-  require(g.thickness <= limit, p + "thickness",
-          num(g.thickness) +
-              " m is not allowed; a shell must be thin: at most half the smallest "
-              "dimension of the modelled surface (" +
-              num(limit) + " m here)");
+  require(g.thickness <= limit, p + "thickness", [&] {
+    return num(g.thickness) +
+           " m is not allowed; a shell must be thin: at most half the smallest "
+           "dimension of the modelled surface (" +
+           num(limit) + " m here)";
+  });
 }
 
 void validate_material(const MaterialSpec& m) {
@@ -98,37 +100,43 @@ void validate_material(const MaterialSpec& m) {
 }
 
 void validate_count(int n, const std::string& path) {
-  require(n == 0 || (n >= 2 && n <= 5000), path,
-          std::to_string(n) + " is not allowed; must be 0 (from spacing) or in [2, 5000]");
+  require(n == 0 || (n >= 2 && n <= 5000), path, [&] {
+    return std::to_string(n) + " is not allowed; must be 0 (from spacing) or in [2, 5000]";
+  });
 }
 
 void validate_discretisation(const DiscretisationSpec& d, const GeometrySpec& g) {
   const std::string p = "discretisation.";
   positive(d.spacing, p + "spacing", "m");
   const double limit = 0.5 * smallest_dimension(g);
-  require(d.spacing <= limit, p + "spacing",
-          num(d.spacing) +
-              " m is not allowed; at most half the smallest dimension of the "
-              "modelled surface (" +
-              num(limit) + " m here), or there are no interior particles");
+  require(d.spacing <= limit, p + "spacing", [&] {
+    return num(d.spacing) +
+           " m is not allowed; at most half the smallest dimension of the "
+           "modelled surface (" +
+           num(limit) + " m here), or there are no interior particles";
+  });
   validate_count(d.count_u, p + "count_u");
   validate_count(d.count_v, p + "count_v");
   require(d.mls_order >= 1 && d.mls_order <= 4, p + "mls_order",
-          std::to_string(d.mls_order) + " is not allowed; must be 1, 2, 3 or 4");
-  require(
-      d.support_factor == 0.0 || (d.support_factor >= 1.0 && d.support_factor <= 8.0),
-      p + "support_factor",
-      num(d.support_factor) + " is not allowed; must be 0 (default for the order) or in [1, 8]");
+          [&] { return std::to_string(d.mls_order) + " is not allowed; must be 1, 2, 3 or 4"; });
+  require(d.support_factor == 0.0 || (d.support_factor >= 1.0 && d.support_factor <= 8.0),
+          p + "support_factor", [&] {
+            return num(d.support_factor) +
+                   " is not allowed; must be 0 (default for the order) or in [1, 8]";
+          });
   range(d.jitter, p + "jitter", 0, true, 0.45, true, "(fraction of spacing)");
-  require(d.shear_stabilization == -1.0 || (d.shear_stabilization >= 0 && d.shear_stabilization <= 1),
-          p + "shear_stabilization",
-          num(d.shear_stabilization) + " is not allowed; must be -1 (automatic) or in [0, 1]");
+  require(
+      d.shear_stabilization == -1.0 || (d.shear_stabilization >= 0 && d.shear_stabilization <= 1),
+      p + "shear_stabilization", [&] {
+        return num(d.shear_stabilization) + " is not allowed; must be -1 (automatic) or in [0, 1]";
+      });
   const double estimate = (d.count_u > 0 && d.count_v > 0)
                               ? double(d.count_u) * d.count_v
                               : surface_area(g) / (d.spacing * d.spacing);
-  require(estimate <= kMaxParticles, p + "spacing",
-          "about " + num(estimate) + " particles is not allowed; at most " + num(kMaxParticles) +
-              " (check the units: spacing and sizes are in m)");
+  require(estimate <= kMaxParticles, p + "spacing", [&] {
+    return "about " + num(estimate) + " particles is not allowed; at most " + num(kMaxParticles) +
+           " (check the units: spacing and sizes are in m)";
+  });
 }
 
 void validate_supports(const Case& c, const std::vector<std::string>& edges) {
@@ -136,17 +144,19 @@ void validate_supports(const Case& c, const std::vector<std::string>& edges) {
   for (std::size_t i = 0; i < c.supports.size(); ++i) {
     const SupportSpec& s = c.supports[i];
     const std::string p = at("supports", i);
-    require(std::find(edges.begin(), edges.end(), s.edge) != edges.end(), p + ".edge",
-            "'" + s.edge + "' is not an edge of this " + to_string(c.geometry.type) + " (" +
-                to_string(c.geometry.portion) + "); edges: " + list(edges));
+    require(std::find(edges.begin(), edges.end(), s.edge) != edges.end(), p + ".edge", [&] {
+      return "'" + s.edge + "' is not an edge of this " + to_string(c.geometry.type) + " (" +
+             to_string(c.geometry.portion) + "); edges: " + list(edges);
+    });
     require(seen.insert(s.edge).second, p + ".edge",
-            "'" + s.edge + "' already has a support; give one support per edge");
+            [&] { return "'" + s.edge + "' already has a support; give one support per edge"; });
     finite3(s.velocity, p + ".velocity");
     const bool driven = s.type == SupportType::PrescribedVelocity;
     require(driven || (!s.radial_free && !s.rotation_fixed),
-            p + (s.radial_free ? ".radial_free" : ".rotation_fixed"),
-            "true is not allowed for a '" + std::string(to_string(s.type)) +
-                "' support; only prescribed_velocity uses it");
+            p + (s.radial_free ? ".radial_free" : ".rotation_fixed"), [&] {
+              return "true is not allowed for a '" + std::string(to_string(s.type)) +
+                     "' support; only prescribed_velocity uses it";
+            });
     require(!driven || c.analysis.type == AnalysisType::Dynamic, p + ".type",
             "'prescribed_velocity' is not allowed in a static analysis; use analysis.type dynamic");
   }
@@ -167,9 +177,10 @@ void validate_loads(const Case& c) {
               "[0, 0, 0] is not allowed for a point_force; give the force vector in N");
     if (l.type == LoadType::Pressure)
       require(l.magnitude != 0, p + ".magnitude", "0 is not allowed for a pressure; give Pa");
-    require(
-        !l.follower || l.type == LoadType::Pressure, p + ".follower",
-        "true is not allowed for a " + std::string(to_string(l.type)) + "; only pressure follows");
+    require(!l.follower || l.type == LoadType::Pressure, p + ".follower", [&] {
+      return "true is not allowed for a " + std::string(to_string(l.type)) +
+             "; only pressure follows";
+    });
     require(!l.follower || c.analysis.nonlinear, p + ".follower",
             "true is not allowed in a linear analysis (analysis.nonlinear false keeps the "
             "reference normal); set follower false or nonlinear true");
@@ -185,22 +196,24 @@ void validate_analysis(const AnalysisSpec& a) {
   range(a.dt_safety, p + "dt_safety", 0, false, 1.5, true);
   range(a.dt_override, p + "dt_override", 0, true, INFINITY, false, "s (0 = computed step)");
   require(a.rotary_inertia_scale == 0.0 || a.rotary_inertia_scale >= 1.0,
-          p + "rotary_inertia_scale",
-          num(a.rotary_inertia_scale) + " is not allowed; must be 0 (automatic) or >= 1");
+          p + "rotary_inertia_scale", [&] {
+            return num(a.rotary_inertia_scale) + " is not allowed; must be 0 (automatic) or >= 1";
+          });
   range(a.zeta, p + "zeta", 0, true, 1, true);
   range(a.tol_residual, p + "tol_residual", 0, false, 1, false);
   range(a.tol_kinetic, p + "tol_kinetic", 0, false, 1, false);
   require(a.max_steps >= 1, p + "max_steps",
-          std::to_string(a.max_steps) + " is not allowed; must be >= 1");
+          [&] { return std::to_string(a.max_steps) + " is not allowed; must be >= 1"; });
   require(a.load_steps >= 1 && a.load_steps <= 100000, p + "load_steps",
-          std::to_string(a.load_steps) + " is not allowed; must be in [1, 100000]");
+          [&] { return std::to_string(a.load_steps) + " is not allowed; must be in [1, 100000]"; });
   if (a.rebuild == RebuildTrigger::Interval)
-    require(a.rebuild_interval >= 1, p + "rebuild_interval",
-            std::to_string(a.rebuild_interval) +
-                " is not allowed with rebuild 'interval'; must be >= 1");
+    require(a.rebuild_interval >= 1, p + "rebuild_interval", [&] {
+      return std::to_string(a.rebuild_interval) +
+             " is not allowed with rebuild 'interval'; must be >= 1";
+    });
   else
     require(a.rebuild_interval >= 0, p + "rebuild_interval",
-            std::to_string(a.rebuild_interval) + " is not allowed; must be >= 0");
+            [&] { return std::to_string(a.rebuild_interval) + " is not allowed; must be >= 0"; });
   if (a.rebuild == RebuildTrigger::Displacement)
     positive(a.rebuild_threshold, p + "rebuild_threshold",
              "(|u| / spacing) with rebuild 'displacement'");
@@ -227,9 +240,10 @@ std::vector<std::string> edge_names(const GeometrySpec& g) {
 }
 
 void validate_case(const Case& c) {
-  require(c.schema == kCaseSchema, "schema",
-          std::to_string(c.schema) + " is not allowed; this ShellSPH writes schema " +
-              std::to_string(kCaseSchema));
+  require(c.schema == kCaseSchema, "schema", [&] {
+    return std::to_string(c.schema) + " is not allowed; this ShellSPH writes schema " +
+           std::to_string(kCaseSchema);
+  });
   identifier(c.name, "name");
   validate_geometry(c.geometry);
   validate_material(c.material);
