@@ -55,6 +55,7 @@ void write_record(const std::string& dir, const StudyRecord& r) {
   Json j = Json::object();
   j["shellsph_study"] = 1;
   j["case"] = r.plan.case_path;
+  j["source_case"] = r.source_case;
   j["case_name"] = r.case_name;
   j["sets"] = r.plan.sets;
   Json vars = Json::array();
@@ -87,6 +88,7 @@ StudyRecord read_record(const std::string& dir) {
   try {
     r.plan.case_path = j.at("case").get<std::string>();
     r.case_name = j.value("case_name", std::string());
+    r.source_case = j.value("source_case", r.plan.case_path);
     r.plan.sets = j.value("sets", std::vector<std::string>());
     for (const Json& v : j.at("variations"))
       r.plan.variations.push_back(

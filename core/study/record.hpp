@@ -1,8 +1,9 @@
 #pragma once
 // The study folder's own record, DIR/study.json: what the study runs (the plan, with the case
-// as an absolute path), how (executor, threads per run, timeout) and, for Slurm, the job arrays
-// submitted and the runs each holds. Written (temporary file, then rename) before the first run
-// starts, and again after each submission, so that `--resume` and the array tasks on the nodes
+// copied to DIR/case.json, which the runs read), how (executor, threads per run, timeout) and, for
+// Slurm, the job arrays submitted and the runs each holds. Written (temporary file, then rename)
+// before the first run starts, and again after each submission, so that `--resume` and the array
+// tasks on the nodes
 // (`shellsph study --run-task DIR N`) know the study without the submitting process.
 // Finished runs are recorded one file each, DIR/runs/run_NNN.row.json.
 #include <string>
@@ -20,7 +21,8 @@ struct SlurmJob {
 };
 
 struct StudyRecord {
-  StudyPlan plan;
+  StudyPlan plan;           // case_path: DIR/case.json, the study's own copy of the case
+  std::string source_case;  // the case file the study was started with (absolute path)
   std::string case_name;
   std::string command;
   std::string executor;  // executor_names() entry

@@ -7,7 +7,9 @@
 #include <cstdlib>
 #include <cstring>
 #include <dirent.h>
+#include <fstream>
 #include <sched.h>
+#include <sstream>
 #include <stdexcept>
 #include <sys/stat.h>
 #include <thread>
@@ -228,12 +230,15 @@ Study run_study(const StudyPlan& given, const RunnerSettings& rs, StudyObserver*
     if (given.case_path.empty() && given.variations.empty()) {
       plan = rec.plan;
     } else {
+      StudyPlan recorded = rec.plan;
+      recorded.case_path = rec.source_case;
       plan.case_path = absolute_path(given.case_path);
-      check_same_plan(plan, rec.plan);
+      check_same_plan(plan, recorded);
+      plan.case_path = rec.plan.case_path;
     }
   }
   check_plan(plan);
-  plan.case_path = absolute_path(plan.case_path);
+  std::string source = absolute_path(plan.case_path);
   Study s;
   s.case_name = read_case(plan.case_path, plan.sets).name;
   s.command = rs.resume && !rec.command.empty() ? rec.command : rs.command;
@@ -241,6 +246,19 @@ Study run_study(const StudyPlan& given, const RunnerSettings& rs, StudyObserver*
   make_directory(dir);
   make_directory(dir + "/runs");
   if (!rs.resume) remove_row_records(dir);
+  // The runs' input lives in the study folder too (for Slurm: where the nodes see it), and a
+  // later edit of the original does not change a study being resumed.
+  const std::string copy = absolute_path(dir) + "/case.json";
+  if (rs.resume) {
+    source = rec.source_case;
+  } else if (source != copy) {
+    std::ifstream in(source, std::ios::binary);
+    std::stringstream text;
+    text << in.rdbuf();
+    if (!in) throw std::runtime_error("cannot read the case " + source);
+    write_text_atomically(copy, text.str());
+  }
+  plan.case_path = copy;
 
   const int cores = available_cores();
   const bool local = rs.executor == ExecutorKind::Local;
@@ -264,6 +282,7 @@ Study run_study(const StudyPlan& given, const RunnerSettings& rs, StudyObserver*
                                                     : 1;
   const std::vector<SlurmJob> earlier_jobs = rs.resume ? rec.slurm_jobs : std::vector<SlurmJob>{};
   rec.plan = plan;
+  rec.source_case = source;
   rec.case_name = s.case_name;
   rec.command = s.command;
   rec.executor = executor_name(rs.executor);

@@ -243,6 +243,9 @@ done
 near "run 1 deflection" "$(csv "$csv_a" 'centre deflection computed' 1)" -8.215116e-05 0.05
 near "run 2 deflection" "$(csv "$csv_a" 'centre deflection computed' 2)" -8.215116e-05 0.01
 [[ -f $A/study.md && -s $A/runs/run_001.out && -s $A/runs/run_001.log ]] || fail "run files missing in $A"
+cmp -s "$A/case.json" "$plate" || fail "the study folder holds no copy of the case (the runs' input)"
+grep -q "run $A/case.json" "$A/runs/run_001.slurm" 2>/dev/null || grep -q "\"case\": \"$A/case.json\"" "$A/study.json" ||
+  fail "the runs do not read the study folder's case.json: $(cat "$A/study.json")"
 
 # ---- B: the submitting process dies; --resume follows the same array --------------------
 # The array is submitted held (--sbatch-option=--hold, which also checks that sbatch options pass

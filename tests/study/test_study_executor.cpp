@@ -110,6 +110,8 @@ class TestStudyExecutor : public QObject {
     QVERIFY2(csv[0].endsWith(",status,message,run,concurrent_runs,threads,job,node"),
              qPrintable(csv[0]));
     QVERIFY(QFile::exists(out.filePath("study.json")));
+    QCOMPARE(read_all(out.filePath("case.json")),
+             read_all(QString::fromStdString(kPlate)));  // the input
     for (int run = 1; run <= 3; ++run)
       QVERIFY(
           QFile::exists(QString::fromStdString(row_record_path(rs.output_dir, std::size_t(run)))));
