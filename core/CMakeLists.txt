@@ -10,3 +10,22 @@ target_compile_definitions(shellsph_core PUBLIC SHELLSPH_VERSION="${PROJECT_VERS
   SHELLSPH_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 find_package(OpenMP REQUIRED)
 target_link_libraries(shellsph_core PUBLIC OpenMP::OpenMP_CXX)
+
+# Gmsh (Debian libgmsh-dev, no CMake package): CAD, .geo and .msh import and remeshing
+# (core/io/mesh_import_gmsh.cpp). Without it those formats are refused with a clear message.
+option(SHELLSPH_GMSH "Use Gmsh for CAD and .msh import when it is installed" ON)
+find_path(GMSH_INCLUDE_DIR gmsh.h)
+find_library(GMSH_LIBRARY gmsh)
+if(SHELLSPH_GMSH AND GMSH_INCLUDE_DIR AND GMSH_LIBRARY)
+  # Only the one file that calls Gmsh sees its header and the define (no rebuild of the rest).
+  set_source_files_properties(${CMAKE_CURRENT_SOURCE_DIR}/io/mesh_import_gmsh.cpp PROPERTIES
+    COMPILE_DEFINITIONS SHELLSPH_HAVE_GMSH)
+  if(NOT GMSH_INCLUDE_DIR STREQUAL "/usr/include")
+    set_property(SOURCE ${CMAKE_CURRENT_SOURCE_DIR}/io/mesh_import_gmsh.cpp APPEND PROPERTY
+      COMPILE_OPTIONS -isystem ${GMSH_INCLUDE_DIR})
+  endif()
+  target_link_libraries(shellsph_core PRIVATE ${GMSH_LIBRARY})
+  message(STATUS "Gmsh: ${GMSH_LIBRARY}")
+else()
+  message(STATUS "Gmsh: not found (CAD and .msh import disabled)")
+endif()
