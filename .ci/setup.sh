@@ -18,8 +18,8 @@ packages=(
   # -
   # surface meshes and CAD (issue 14)
   # -
-  # animation export (issue 16)
-  # -
+  # animation export (issue 16): ffmpeg encodes `shellsph render --animate` (ffprobe in tests)
+  ffmpeg
   # Slurm cluster for the study executor test (issue 17)
   # -
   # sanitizers and fuzzing (issue 19)

@@ -63,30 +63,65 @@ scene::ColourMapChoice parse_colour_map(const std::string& v) {
 void check_plot(const std::string& v) {
   const bool ok = v == "energy" || v == "convergence" ||
                   (v.rfind("history:", 0) == 0 && v.size() > 8) ||
-                  (v.rfind("line:", 0) == 0 && v.size() > 5);
+                  (v.rfind("line:", 0) == 0 && v.size() > 5) ||
+                  (v.rfind("reaction:", 0) == 0 && v.size() > 9) ||
+                  (v.rfind("section:", 0) == 0 && v.size() > 8);
   require(ok, "--plot",
-          "unknown plot '" + v + "'; allowed: history:PROBE, line:NAME, energy, convergence");
+          "unknown plot '" + v +
+              "'; allowed: history:PROBE, line:NAME, reaction:EDGE, section:PLANE, energy, "
+              "convergence");
+  if (v.rfind("section:", 0) == 0) scene::section_from_string(v.substr(8), "--plot");
+}
+
+int parse_count(const std::string& v, const std::string& option, int lo, int hi) {
+  const double f = parse_number(v, option);
+  require(f >= lo && f <= hi && f == static_cast<int>(f), option,
+          "expected a whole number " + std::to_string(lo) + ".." + std::to_string(hi) + ", got '" +
+              v + "'");
+  return static_cast<int>(f);
+}
+
+void check_animation(const std::string& path) {
+  const auto dot = path.rfind('.');
+  const std::string ext = dot == std::string::npos ? "" : path.substr(dot);
+  require(ext == ".mp4" || ext == ".gif", "--animate",
+          "'" + path + "': the file must end in .mp4 (H.264) or .gif");
 }
 
 }  // namespace
 
 const char* render_usage() {
   return "Usage: shellsph render CASE_OR_PROJECT -o FILE.png [OPTIONS]\n"
+         "       shellsph render CASE_OR_PROJECT --animate FILE.mp4 [OPTIONS]\n"
          "Renders a snapshot of a frame (or, with --plot, a plot) off-screen; a case is run "
          "first.\n"
          "  -o, --output FILE.png   image to write (required)\n"
          "  --frame last|N          frame to show (default last)\n"
          "  --field NAME            displacement (default), ux, uy, uz, rotation, rx, ry, rz,\n"
-         "                          n11, n22, n12, m11, m22, m12, q1, q2, von_mises\n"
-         "  --surface top|mid|bottom  shell surface of von_mises (default mid)\n"
-         "  --warp true|auto|FACTOR deformation scale (default auto: largest displacement\n"
-         "                          shown as 10 % of the model size)\n"
-         "  --range frame|run|MIN:MAX  colour range (default frame), SI units of the field\n"
+         "                          n11, n22, n12, m11, m22, m12, q1, q2, von_mises,\n"
+         "                          n_1, n_2, m_1, m_2 (principal), stress_1, stress_2\n"
+         "  --surface top|mid|bottom  shell surface of von_mises, stress_1/2 (default mid)\n"
+         "  --warp true|auto|FACTOR deformation scale (default auto: one factor for the run,\n"
+         "                          largest displacement shown as 10 % of the model size,\n"
+         "                          rounded down to 1-2-5; true scale when it is larger)\n"
+         "  --range frame|run|MIN:MAX  colour range (default frame; run for --animate), SI\n"
          "  --colormap auto|viridis|cool_to_warm  (auto: viridis, cool_to_warm if signed)\n"
+         "  --bands N               N discrete colour bands (2..64; default smooth)\n"
+         "  --iso-lines             lines at the band edges (9 levels without --bands)\n"
          "  --camera iso|top|bottom|front|back|left|right|side  (default iso)\n"
+         "  --projection auto|parallel|perspective  (auto: parallel except for iso)\n"
+         "  --section PLANE         clip at PLANE (x=V, y=V, z=V or X,Y,Z:NX,NY,NZ) and draw\n"
+         "                          the cut line\n"
+         "  --smooth N              presentation only: average resultants over neighbours\n"
+         "                          N times (captioned as smoothed)\n"
+         "  --local-axes            arrows of the local directions 1 and 2\n"
          "  --size WxH              image size in pixels (default 1200x800)\n"
-         "  --no-probes --no-supports --no-outline --no-caption  leave parts out\n"
-         "  --plot history:PROBE|line:NAME|energy|convergence  render a plot instead\n"
+         "  --no-probes --no-supports --no-outline --no-caption --no-mirror --no-triad\n"
+         "  --no-extrema            leave parts out (mirror: the full shape from the\n"
+         "                          symmetry supports; extrema: min/max markers)\n"
+         "  --plot history:PROBE|line:NAME|reaction:EDGE|section:PLANE|energy|convergence\n"
+         "                          render a plot instead (section: --field along the cut)\n"
+         "  --animate FILE.mp4|FILE.gif  all frames as a video (needs ffmpeg); --fps N (10)\n"
          "  --set PATH=VALUE        override a case value before running (repeatable)\n";
 }
 
@@ -104,7 +139,7 @@ RenderRequest parse_render_args(int argc, char** argv) {
     else if (a == "-o" || a == "--output")
       r.output = value();
     else if (a == "--frame")
-      r.frame = parse_frame(value());
+      r.frame = parse_frame(value()), r.frame_given = true;
     else if (a == "--field")
       o.field.field = scene::field_from_string(value());
     else if (a == "--surface")
@@ -112,7 +147,29 @@ RenderRequest parse_render_args(int argc, char** argv) {
     else if (a == "--warp")
       o.warp = parse_warp(value());
     else if (a == "--range")
-      o.range = parse_range(value());
+      o.range = parse_range(value()), r.range_given = true;
+    else if (a == "--bands")
+      o.bands = parse_count(value(), a, 2, 64);
+    else if (a == "--iso-lines")
+      o.iso_lines = true;
+    else if (a == "--projection")
+      o.projection = scene::projection_from_string(value());
+    else if (a == "--section")
+      o.section = scene::section_from_string(value());
+    else if (a == "--smooth")
+      o.smooth = parse_count(value(), a, 0, 50);
+    else if (a == "--local-axes")
+      o.show_local_axes = true;
+    else if (a == "--no-mirror")
+      o.mirror = false;
+    else if (a == "--no-triad")
+      o.show_triad = false;
+    else if (a == "--no-extrema")
+      o.show_extrema = false;
+    else if (a == "--animate")
+      check_animation(r.animate = value());
+    else if (a == "--fps")
+      r.fps = parse_count(value(), a, 1, 60);
     else if (a == "--colormap")
       o.colour_map = parse_colour_map(value());
     else if (a == "--camera")
@@ -140,7 +197,10 @@ RenderRequest parse_render_args(int argc, char** argv) {
   }
   if (r.help) return r;
   require(!r.input.empty(), "CASE_OR_PROJECT", "missing: give a case (.json) or project file");
-  require(!r.output.empty(), "-o", "missing: give the PNG file to write");
+  require(!r.animate.empty() || !r.output.empty(), "-o",
+          "missing: give the PNG file to write (or --animate FILE.mp4)");
+  require(r.animate.empty() || r.plot.empty(), "--animate", "cannot be combined with --plot");
+  if (!r.animate.empty() && !r.range_given) o.range.mode = scene::RangeMode::WholeRun;
   return r;
 }
 

@@ -8,10 +8,16 @@
 namespace shellsph::app {
 
 struct RenderRequest {
-  std::string input;   // case (.json) or project file
-  std::string output;  // PNG path (-o)
-  int frame = -1;      // --frame N; -1 = last
-  std::string plot;    // --plot history:PROBE | line:NAME | energy | convergence; "" = snapshot
+  std::string input;         // case (.json) or project file
+  std::string output;        // PNG path (-o)
+  int frame = -1;            // --frame N; -1 = last
+  bool frame_given = false;  // --frame was given (history plots then show a cursor there)
+  // --plot history:PROBE | line:NAME | reaction:EDGE | section:PLANE | energy | convergence;
+  // "" = snapshot
+  std::string plot;
+  std::string animate;  // --animate FILE.mp4|FILE.gif: all frames as a video (ffmpeg)
+  int fps = 10;         // --fps
+  bool range_given = false;
   std::vector<std::string> overrides;  // --set PATH=VALUE (cases only)
   scene::SnapshotSettings snapshot;    // field, warp, range, colour map, camera, size
   bool help = false;

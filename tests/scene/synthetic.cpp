@@ -148,6 +148,75 @@ SyntheticRun plate_run(int n, int frames, bool with_probes, bool with_supports) 
   return s;
 }
 
+PlateFields full_plate_fields(double x, double y, double a) {
+  const double L = 1.0, t = 0.01, w0 = 0.02, E = 2.0e11, nu = 0.3, u0 = 0.004;
+  const double D = E * t * t * t / (12 * (1 - nu * nu)), k = kPi / L;
+  const double cx = std::cos(k * x), cy = std::cos(k * y);
+  const double sx = std::sin(k * x), sy = std::sin(k * y);
+  const double w = -w0 * a * cx * cy;
+  const double wx = w0 * a * k * sx * cy, wy = w0 * a * k * cx * sy;
+  const double wxx = w0 * a * k * k * cx * cy, wyy = wxx, wxy = -w0 * a * k * k * sx * sy;
+  PlateFields f;
+  f.displacement = {a * u0 * std::sin(2 * k * x), 0, w};
+  f.rotation = {wy, -wx, 0};
+  f.membrane = {a * 1e5 * cx, 0, 0};
+  f.moment = {-D * (wxx + nu * wyy), -D * (wyy + nu * wxx), -D * (1 - nu) * wxy};
+  f.shear = {a * 1e3 * std::sin(2 * k * x), 0};
+  return f;
+}
+
+SyntheticRun quarter_plate_run(int n, int frames) {
+  SyntheticRun s;
+  const double L = 1.0, t = 0.01, h = 0.5 * L / (n - 1);
+  for (int j = 0; j < n; ++j)
+    for (int i = 0; i < n; ++i)
+      add_particle(s.model.particles, {i * h, j * h, 0}, {0, 0, 1}, {1, 0, 0}, h * h, t);
+  grid_topology(s.model, n, n, "x_min", "x_max", "y_min", "y_max");
+  s.model.spacing = h;
+  s.model.flat = true;
+  Case& c = s.run.input;
+  c.name = "synthetic_quarter_plate";
+  c.analysis.type = AnalysisType::Static;
+  c.geometry.portion = Portion::Quarter;
+  c.geometry.thickness = t;
+  c.supports = {{"x_min", SupportType::Symmetry, {0, 0, 0}, false, false},
+                {"y_min", SupportType::Symmetry, {0, 0, 0}, false, false},
+                {"x_max", SupportType::Clamped, {0, 0, 0}, false, false},
+                {"y_max", SupportType::Clamped, {0, 0, 0}, false, false}};
+  const int centre = 0;  // particle at (0, 0)
+  s.run.probes.push_back({"centre", centre, s.model.particles.position[centre]});
+  c.outputs.probes.push_back({"centre", {0, 0, 0}});
+  c.outputs.reactions.push_back("x_max");
+  ProbeHistory hist{"centre", {}, {}, {}};
+  ReactionHistory reaction{"x_max", {}, {}};
+  for (int k = 0; k < frames; ++k) {
+    const double a = frames > 1 ? ramp(k, frames) : 1.0;
+    Frame fr;
+    fr.time = 1e-4 * (k + 1);  // pseudo-time of the quasi-static iteration
+    fr.step = 250 * (k + 1);
+    for (const Vec3& x : s.model.particles.position) {
+      const PlateFields f = full_plate_fields(x[0], x[1], a);
+      fr.displacement.push_back(f.displacement);
+      fr.rotation.push_back(f.rotation);
+      fr.membrane.push_back(f.membrane);
+      fr.moment.push_back(f.moment);
+      fr.shear.push_back(f.shear);
+      fr.von_mises_top.push_back(1e6 * a);
+      fr.von_mises_mid.push_back(1e6 * a);
+      fr.von_mises_bottom.push_back(1e6 * a);
+    }
+    hist.time.push_back(fr.time);
+    hist.displacement.push_back(fr.displacement[centre]);
+    hist.rotation.push_back(fr.rotation[centre]);
+    reaction.time.push_back(fr.time);
+    reaction.force.push_back({100.0 * a, -20.0 * a, -2500.0 * a});
+    s.run.frames.push_back(std::move(fr));
+  }
+  s.run.histories.push_back(hist);
+  s.run.reactions.push_back(reaction);
+  return s;
+}
+
 SyntheticRun roof_run(int nx, int nphi) {
   SyntheticRun s;
   const double R = 1.0, L = 1.5, phi0 = 40.0 * kPi / 180.0, w0 = 0.03, t = 0.01;

@@ -21,6 +21,20 @@ struct SyntheticRun {
 SyntheticRun plate_run(int n = 21, int frames = 5, bool with_probes = true,
                        bool with_supports = true);
 
+// Quarter of the plate above, [0, L/2]^2 with n x n particles, one frame at full load of the
+// same deflection plus an in-plane displacement ux = u0 sin(2 pi x / L) (odd in x), membrane
+// forces n11 = 1e5 cos(pi x / L) [N/m] and shear q1 = 1e3 sin(2 pi x / L) (odd in x) and q2 = 0.
+// Supports: symmetry on x_min (x = 0) and y_min (y = 0), clamped on x_max and y_max. Reaction
+// history on x_max (Fz mostly), static analysis with `frames` saved frames, probe "centre" with
+// a history at each frame. full_plate_fields gives the closed-form fields of the whole plate
+// at any point (the reference for the mirror).
+SyntheticRun quarter_plate_run(int n = 11, int frames = 1);
+struct PlateFields {
+  Vec3 displacement, rotation, membrane, moment;
+  std::array<double, 2> shear;
+};
+PlateFields full_plate_fields(double x, double y, double load = 1.0);
+
 // Cylindrical roof patch (radius 1 m, length 1.5 m, half angle 40 deg, axis x) sagging under
 // its weight: radial displacement -w0 sin(pi x / L) cos(pi phi / (2 phi0)) (w0 = 30 mm); rigid
 // diaphragms at x_min and x_max, free straight edges; probe "B" at the crown centre.

@@ -3,6 +3,7 @@
 // option. Runs the executable headless (DISPLAY unset), as a user would.
 #include <QProcess>
 #include <QProcessEnvironment>
+#include <QStandardPaths>
 #include <QTemporaryDir>
 #include <QtTest>
 
@@ -67,6 +68,57 @@ class RenderCli : public QObject {
       QVERIFY2(o.exit_code == 0, qPrintable(plot + (": " + o.err)));
       QCOMPARE(shellsph::scene::read_png(path("p.png").toStdString()).width, 450);
     }
+  }
+  // Reaction, section and static-history plots headless (issue 16 items 5, 17b and the
+  // section plane).
+  void reaction_section_and_static_history_plots() {
+    const QString quarter = path("quarter.h5");
+    const auto q = shellsph::testing::quarter_plate_run(9, 5);
+    shellsph::save_project(quarter.toStdString(), q.model, q.run);
+    for (const char* plot : {"reaction:x_max", "section:y=0.1", "history:centre"}) {
+      const Outcome o = shellsph_render(
+          {quarter, "-o", path("r.png"), "--plot", plot, "--size", "400x300", "--frame", "2"});
+      QVERIFY2(o.exit_code == 0, qPrintable(plot + (": " + o.err)));
+      QVERIFY2(o.err.isEmpty(), qPrintable(plot + (": " + o.err)));  // no raw VTK errors
+      QCOMPARE(shellsph::scene::read_png(path("r.png").toStdString()).width, 400);
+    }
+    const Outcome sec = shellsph_render(
+        {quarter, "-o", path("s.png"), "--plot", "section:y=0.1", "--field", "uz"});
+    QVERIFY2(sec.out.contains("Section y = 0.1 m") && sec.out.contains("iteration step"),
+             qPrintable(sec.out));
+    // A static run with one saved frame: a clear usage error, no image.
+    const QString single = path("single.h5");
+    const auto one = shellsph::testing::quarter_plate_run(9, 1);
+    shellsph::save_project(single.toStdString(), one.model, one.run);
+    const Outcome o =
+        shellsph_render({single, "-o", path("h.png"), "--plot", "history:centre"});
+    QCOMPARE(o.exit_code, 2);
+    QVERIFY2(o.err.contains("static run has 1 point"), qPrintable(o.err));
+    QVERIFY(!QFile::exists(path("h.png")));
+    const Outcome miss = shellsph_render({quarter, "-o", path("m.png"), "--plot", "section:x=5"});
+    QCOMPARE(miss.exit_code, 2);
+    QVERIFY2(miss.err.contains("does not cut"), qPrintable(miss.err));
+  }
+  // --animate: ffmpeg writes the video; ffprobe reports the frame count and size.
+  void animation_export() {
+    if (QStandardPaths::findExecutable("ffprobe").isEmpty())
+      QSKIP("ffmpeg/ffprobe not installed (.ci/setup.sh installs them)");
+    for (const char* name : {"anim.mp4", "anim.gif"}) {
+      const Outcome o = shellsph_render({project_, "--animate", path(name), "--size", "320x240",
+                                         "--field", "uz", "--fps", "5"});
+      QVERIFY2(o.exit_code == 0, qPrintable(o.err));
+      QVERIFY2(o.out.contains("4 frames"), qPrintable(o.out));
+      QProcess probe;
+      probe.start("ffprobe", {"-v", "error", "-count_frames", "-select_streams", "v:0",
+                              "-show_entries", "stream=nb_read_frames,width,height", "-of",
+                              "csv=p=0", path(name)});
+      QVERIFY(probe.waitForFinished(30000));
+      const QString info = QString::fromLocal8Bit(probe.readAllStandardOutput()).trimmed();
+      QCOMPARE(info, QString("320,240,4"));
+    }
+    const Outcome bad = shellsph_render({project_, "--animate", path("anim.avi")});
+    QCOMPARE(bad.exit_code, 2);
+    QVERIFY(bad.err.contains("--animate"));
   }
   void plot_the_run_lacks_is_a_usage_error() {
     const Outcome o = shellsph_render({project_, "-o", path("q.png"), "--plot", "history:apex"});

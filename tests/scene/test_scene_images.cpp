@@ -5,6 +5,9 @@
 #include <QTemporaryDir>
 #include <QtTest>
 #include <filesystem>
+#include <vtkCoordinate.h>
+#include <vtkRenderer.h>
+#include <vtkSmartPointer.h>
 
 #include "tests/scene/image_compare.hpp"
 #include "tests/scene/synthetic.hpp"
@@ -21,6 +24,7 @@ const std::string kOutput = "Testing/Temporary";
 Image plate_snapshot(const testing::SyntheticRun& s, Field field, CameraView camera,
                      ColourMapChoice map = ColourMapChoice::Automatic) {
   SnapshotSettings set;
+  set.options.mirror = false;  // the synthetic plate is whole (its y_max "symmetry" is a label)
   set.options.field.field = field;
   set.options.field.surface = ShellSurface::Top;
   set.options.colour_map = map;
@@ -63,6 +67,90 @@ class SceneImages : public QObject {
     std::vector<Series> series = {{"MLS order 1", {0.5, 2, 8, 32}, {0.2, 0.06, 0.02, 0.006}},
                                   {"MLS order 2", {0.8, 3, 12, 50}, {0.05, 0.008, 0.0015, 3e-4}}};
     check(render_plot(error_time_plot(series), kSize), "plot_error_time");
+  }
+
+  // Item 3 + 2 + 4: the quarter plate mirrored to the whole plate, with the triad and the
+  // min/max markers (defaults).
+  void quarter_plate_mirrored_iso() {
+    const auto s = testing::quarter_plate_run(11);
+    SnapshotSettings set;
+    set.options.field.field = Field::DisplacementX;
+    set.size = kSize;
+    check(render_snapshot(s.model, s.run, -1, set), "quarter_plate_ux_mirrored_iso");
+  }
+  // Item 2 + 12: local direction arrows, banded contours with iso-lines, sign note, parallel top.
+  void quarter_plate_m12_bands_local_axes() {
+    const auto s = testing::quarter_plate_run(11);
+    SnapshotSettings set;
+    set.options.field.field = Field::MomentM12;
+    set.options.bands = 8;
+    set.options.iso_lines = true;
+    set.options.show_local_axes = true;
+    set.camera = CameraView::Top;
+    set.size = kSize;
+    check(render_snapshot(s.model, s.run, -1, set), "quarter_plate_m12_bands_top");
+  }
+  // Principal moment m_I with its direction lines.
+  void plate_principal_moment_directions() {
+    const auto s = testing::plate_run(21, 5);
+    SnapshotSettings set;
+    set.options.mirror = false;
+    set.options.field.field = Field::MomentM1;
+    set.camera = CameraView::Top;
+    set.size = kSize;
+    check(render_snapshot(s.model, s.run, -1, set), "plate_m1_principal_top");
+  }
+  // Item 12: an identically zero field says so instead of a fake -1..1 bar.
+  void zero_field_says_zero_everywhere() {
+    const auto s = testing::plate_run(21, 5);
+    SnapshotSettings set;
+    set.options.mirror = false;
+    set.options.field.field = Field::MembraneN11;
+    set.size = kSize;
+    check(render_snapshot(s.model, s.run, -1, set), "plate_n11_zero");
+  }
+  // Clip by a section plane with the cut line drawn.
+  void quarter_plate_section_clip() {
+    const auto s = testing::quarter_plate_run(11);
+    SnapshotSettings set;
+    set.options.field.field = Field::DisplacementZ;
+    set.options.section = section_from_string("y=0.1");
+    set.size = kSize;
+    check(render_snapshot(s.model, s.run, -1, set), "quarter_plate_uz_section");
+  }
+  void plot_static_history_with_cursor() {
+    const auto s = testing::quarter_plate_run(5, 6);
+    check(render_plot(history_plot(s.run, "centre", 3), kSize), "plot_static_history_cursor");
+  }
+  void plot_reaction() {
+    const auto s = testing::quarter_plate_run(5, 6);
+    check(render_plot(reaction_plot(s.run, "x_max"), kSize), "plot_reaction_x_max");
+  }
+  // Item 4: picking a pixel returns the particle under it and its value.
+  void pick_returns_the_value_under_the_cursor() {
+    const auto s = testing::quarter_plate_run(11);
+    OffscreenWindow win(kSize);
+    Scene scene(win.renderer());
+    scene.set_model(s.model, s.run);
+    SceneOptions o;
+    o.field.field = Field::DisplacementZ;
+    o.warp.mode = WarpMode::True;
+    scene.show(s.run.frames.back(), o, &s.run);
+    scene.reset_camera(CameraView::Top);
+    win.render();
+    // The particle at (0.2, 0.3, 0) of the mirrored copy at (-0.2, 0.3): project it to pixels.
+    const auto f = testing::full_plate_fields(-0.2, 0.3);
+    auto c = vtkSmartPointer<vtkCoordinate>::New();
+    c->SetCoordinateSystemToWorld();
+    c->SetValue(-0.2, 0.3, f.displacement[2]);
+    const int* px = c->GetComputedDisplayValue(win.renderer());
+    const PickedValue p = scene.pick(px[0], px[1]);
+    QVERIFY(p.hit);
+    QVERIFY(p.copy > 0);
+    QVERIFY2(std::abs(p.reference[0] + 0.2) < 1e-9 && std::abs(p.reference[1] - 0.3) < 1e-9,
+             p.text.c_str());
+    QVERIFY(std::abs(p.value - f.displacement[2]) < 1e-12);
+    QVERIFY(!scene.pick(2, kSize.height - 3).hit);  // the background in the top-left corner
   }
 
   // The metric must catch the changes it exists for: a probe marker moved elsewhere, and a

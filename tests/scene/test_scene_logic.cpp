@@ -8,8 +8,10 @@
 
 #include "core/model/errors.hpp"
 #include "tests/scene/synthetic.hpp"
+#include "ui/scene/display_model.hpp"
 #include "ui/scene/plots.hpp"
 #include "ui/scene/scene.hpp"
+#include "ui/scene/section.hpp"
 
 using namespace shellsph;
 using namespace shellsph::scene;
@@ -100,7 +102,7 @@ class SceneLogic : public QObject {
     QCOMPARE(p.series[1].y.front(), 1e-4);
   }
   void validate_rejects_bad_series() {
-    PlotSpec p{"t", "x [m]", "y [m]", false, true, {{"a", {1, 2}, {1, -1}}}};
+    PlotSpec p{"t", "x [m]", "y [m]", false, true, {{"a", {1, 2}, {1, -1}}}, std::nullopt, ""};
     QVERIFY_THROWS_EXCEPTION(InputError, validate(p));  // y <= 0 on a log axis
     p.log_y = false;
     validate(p);
@@ -117,14 +119,22 @@ class SceneLogic : public QObject {
     scene.set_model(s.model, s.run);
     SceneOptions o;
     o.field.field = Field::DisplacementZ;
+    o.mirror = false;  // the factor follows the displayed size: here the 1 m x 1 m plate alone
     scene.show(s.run.frames.back(), o);
-    const double diagonal = std::sqrt(2.0);  // 1 m x 1 m plate
-    QVERIFY(std::abs(scene.state().warp_factor - 0.1 * diagonal / 0.02) < 1e-9);
+    // 1 m x 1 m plate: 0.1 x sqrt(2) / 0.02 = 7.07, rounded down to the 1-2-5 series: 5
+    QCOMPARE(scene.state().warp_factor, 5.0);
     QCOMPARE(scene.state().field_label, std::string("Displacement z [mm]"));
-    QCOMPARE(scene.state().range_min, -0.02);  // signed: symmetric range
-    QCOMPARE(scene.state().range_max, 0.02);
+    QCOMPARE(scene.state().range_min, -0.02);  // w <= 0 everywhere: one-signed range [min, 0]
+    QCOMPARE(scene.state().range_max, 0.0);
     QCOMPARE(scene.state().probe_markers, 2);
+    // y_max is a symmetry edge: mirrored about y = 0.5 it lies inside the shape and gets none
     QCOMPARE(scene.state().support_glyphs, 4);
+    o.mirror = true;
+    scene.show(s.run.frames.back(), o);
+    QCOMPARE(scene.state().mirror_copies, 2);
+    QCOMPARE(scene.state().support_glyphs, 3);
+    // Another displayed shape, another factor: 1 m x 2 m shown, 0.1 x sqrt(5) / 0.02 = 11.2
+    QCOMPARE(scene.state().warp_factor, 10.0);
     o.warp.mode = WarpMode::True;
     scene.show(s.run.frames.back(), o);
     QCOMPARE(scene.state().warp_factor, 1.0);
@@ -163,6 +173,260 @@ class SceneLogic : public QObject {
     Frame wrong = s.run.frames.back();
     wrong.displacement.pop_back();
     QVERIFY_THROWS_EXCEPTION(InputError, scene.show(wrong, SceneOptions{}));
+  }
+  // Item 1: one factor per run, true scale for large displacements, no jumps in playback.
+  void auto_warp_rule() {
+    QCOMPARE(auto_warp_factor(0.02, std::sqrt(2.0)), 5.0);  // 7.07 -> 5
+    QCOMPARE(auto_warp_factor(1e-4, 1.0), 1000.0);          // 1000 exactly
+    QCOMPARE(auto_warp_factor(3e-4, 1.0), 200.0);           // 333 -> 200
+    QCOMPARE(auto_warp_factor(0.051, 0.146), 1.0);          // cone inversion: true scale
+    QCOMPARE(auto_warp_factor(0.0146, 0.146), 1.0);         // exactly 10 %: true scale
+    QCOMPARE(auto_warp_factor(0.0, 1.0), 1.0);              // nothing moves
+  }
+  void auto_warp_is_one_factor_for_the_whole_run() {
+    const auto s = testing::plate_run(11, 5);
+    vtkNew<vtkRenderer> renderer;
+    Scene scene(renderer);
+    scene.set_model(s.model, s.run);
+    SceneOptions o;
+    o.mirror = false;
+    std::vector<double> factors;
+    for (const Frame& f : s.run.frames) {  // playback: frame amplitudes 0 .. 0.02 m
+      scene.show(f, o, &s.run);
+      factors.push_back(scene.state().warp_factor);
+      QCOMPARE(scene.state().warp_basis, std::string("run"));
+    }
+    for (double f : factors) QCOMPARE(f, 5.0);
+    // A live run (frames arriving one by one, run not passed): the factor never increases.
+    Scene live(renderer);
+    live.set_model(s.model, s.run);
+    double previous = 1e300;
+    for (std::size_t k = 1; k < s.run.frames.size(); ++k) {
+      live.show(s.run.frames[k], o);
+      QVERIFY(live.state().warp_factor <= previous);
+      previous = live.state().warp_factor;
+    }
+    QCOMPARE(previous, 5.0);
+  }
+  // Item 3: the quarter plate mirrored about x = 0 and y = 0 reproduces the closed-form fields
+  // of the whole plate at the mirrored points (independent reference: full_plate_fields).
+  void mirror_reproduces_the_full_plate_fields() {
+    const auto s = testing::quarter_plate_run(11);
+    const auto planes = symmetry_planes(s.model, s.run.input.supports);
+    QCOMPARE(planes.size(), std::size_t(2));
+    QCOMPARE(QString::fromStdString(planes[0].description), QString("x = 0"));
+    QCOMPARE(QString::fromStdString(planes[1].description), QString("y = 0"));
+    const DisplayModel d = make_display_model(s.model, s.run.input.supports, true);
+    QCOMPARE(d.copies.size(), std::size_t(4));
+    QCOMPARE(d.position.size(), 4 * s.model.particles.size());
+    const Frame& f = s.run.frames.back();
+    const std::vector<Field> fields = {Field::DisplacementX, Field::DisplacementZ, Field::RotationX,
+                                       Field::RotationY,     Field::MembraneN11,   Field::MomentM11,
+                                       Field::MomentM12,     Field::ShearQ1};
+    int checked_negative_x = 0;
+    for (Field fl : fields) {
+      const std::vector<double> v = displayed_values(d, f, {fl});
+      for (std::size_t i = 0; i < d.position.size(); ++i) {
+        const Vec3& x = d.position[i];
+        const auto ref = testing::full_plate_fields(x[0], x[1]);
+        double expected = 0;
+        switch (fl) {
+          case Field::DisplacementX:
+            expected = ref.displacement[0];
+            break;
+          case Field::DisplacementZ:
+            expected = ref.displacement[2];
+            break;
+          case Field::RotationX:
+            expected = ref.rotation[0];
+            break;
+          case Field::RotationY:
+            expected = ref.rotation[1];
+            break;
+          case Field::MembraneN11:
+            expected = ref.membrane[0];
+            break;
+          case Field::MomentM11:
+            expected = ref.moment[0];
+            break;
+          case Field::MomentM12:
+            expected = ref.moment[2];
+            break;
+          default:
+            expected = ref.shear[0];
+            break;
+        }
+        const double scale = std::max(1e-12, std::abs(expected));
+        if (std::abs(v[i] - expected) > 1e-9 * scale + 1e-15) {
+          QFAIL(qPrintable(QString("field %1 at (%2, %3): %4, expected %5")
+                               .arg(QString::fromStdString(field_info({fl}).key))
+                               .arg(x[0])
+                               .arg(x[1])
+                               .arg(v[i])
+                               .arg(expected)));
+        }
+        checked_negative_x += x[0] < -1e-9 && fl == Field::MomentM12;
+      }
+    }
+    QVERIFY(checked_negative_x > 50);
+    // The mirrored local frame stays right-handed and continuous: here it is (x, y, z) everywhere.
+    for (std::size_t i = 0; i < d.position.size(); ++i) {
+      QVERIFY(std::abs(d.tangent1[i][0] - 1) < 1e-12);
+      QVERIFY(std::abs(d.tangent2[i][1] - 1) < 1e-12);
+      QVERIFY(std::abs(d.normal[i][2] - 1) < 1e-12);
+    }
+    // No mirror: the model only.
+    QCOMPARE(make_display_model(s.model, s.run.input.supports, false).copies.size(),
+             std::size_t(1));
+  }
+  void scene_reports_the_mirror_and_extrema() {
+    const auto s = testing::quarter_plate_run(11);
+    vtkNew<vtkRenderer> renderer;
+    Scene scene(renderer);
+    scene.set_model(s.model, s.run);
+    SceneOptions o;
+    o.field.field = Field::DisplacementX;  // odd in x: the full shape has both signs
+    scene.show(s.run.frames.back(), o, &s.run);
+    QCOMPARE(scene.state().mirror_copies, 4);
+    QCOMPARE(scene.state().mirror_planes.size(), std::size_t(2));
+    QCOMPARE(scene.state().support_glyphs, 2);  // the clamped edges; symmetry edges are inside
+    QVERIFY(std::abs(scene.state().max_value - 0.004) < 1e-4);
+    QVERIFY(std::abs(scene.state().min_value + 0.004) < 1e-4);
+    QCOMPARE(scene.state().range_min, -scene.state().range_max);          // both signs: symmetric
+    QVERIFY(scene.state().max_at.hit && scene.state().max_at.copy == 0);  // modelled part first
+    QVERIFY(scene.state().min_at.copy > 0);
+    // value_at: the displayed point nearest to a world point, with the field value.
+    const PickedValue p = scene.value_at(scene.state().max_at.position);
+    QCOMPARE(p.particle, scene.state().max_at.particle);
+    QCOMPARE(p.value, scene.state().max_value);
+    QVERIFY(p.text.find("ux = ") == 0);
+    o.mirror = false;
+    scene.show(s.run.frames.back(), o, &s.run);
+    QCOMPARE(scene.state().mirror_copies, 1);
+    QCOMPARE(scene.state().range_min, 0.0);  // the quarter alone: ux >= 0, one-signed
+  }
+  // Item 12: identically zero fields and one-signed fields.
+  void zero_and_one_signed_fields() {
+    const auto s = testing::plate_run(11, 3);
+    vtkNew<vtkRenderer> renderer;
+    Scene scene(renderer);
+    scene.set_model(s.model, s.run);
+    SceneOptions o;
+    o.field.field = Field::MembraneN11;  // the synthetic plate has no membrane forces
+    scene.show(s.run.frames.back(), o);
+    QVERIFY(scene.state().zero_field);
+    o.field.field = Field::DisplacementZ;
+    scene.show(s.run.frames.back(), o);
+    QVERIFY(!scene.state().zero_field);
+    QVERIFY(scene.state().range_min < 0);
+    QCOMPARE(scene.state().range_max, 0.0);
+    scene.show(s.run.frames.front(), o);  // frame 0: nothing has moved yet
+    QVERIFY(scene.state().zero_field);
+    QCOMPARE(field_info({Field::MomentM11}).sign_note,
+             std::string("m11 > 0: tension on the top (+n) face along 1"));
+  }
+  void parallel_projection_for_axis_views() {
+    const auto s = testing::plate_run(11, 3);
+    vtkNew<vtkRenderer> renderer;
+    Scene scene(renderer);
+    scene.set_model(s.model, s.run);
+    SceneOptions o;
+    scene.show(s.run.frames.back(), o);
+    scene.reset_camera(CameraView::Top);
+    QVERIFY(scene.state().parallel_projection);
+    scene.reset_camera(CameraView::Iso);
+    QVERIFY(!scene.state().parallel_projection);
+    o.projection = Projection::Parallel;
+    scene.show(s.run.frames.back(), o);
+    scene.reset_camera(CameraView::Iso);
+    QVERIFY(scene.state().parallel_projection);
+    QVERIFY_THROWS_EXCEPTION(InputError, projection_from_string("fisheye"));
+  }
+  void principal_values_and_angle() {
+    Frame f;
+    f.displacement = {{0, 0, 0}};
+    f.membrane = {{3, 1, 1}};
+    f.moment = {{0, 0, -2}};
+    const double r = std::sqrt(2.0);
+    QVERIFY(std::abs(field_values(f, {Field::MembraneN1})[0] - (2 + r)) < 1e-12);
+    QVERIFY(std::abs(field_values(f, {Field::MembraneN2})[0] - (2 - r)) < 1e-12);
+    QVERIFY(std::abs(principal_angles(f, {Field::MembraneN1})[0] - std::atan(1.0) / 2) < 1e-12);
+    QVERIFY(std::abs(field_values(f, {Field::MomentM1})[0] - 2) < 1e-12);  // pure twist: +-2
+    QVERIFY(std::abs(field_values(f, {Field::MomentM2})[0] + 2) < 1e-12);
+    // Top-surface stress of n = (3, 1, 1) N/m, m = (0, 0, -2) N m/m, h = 0.1 m:
+    // s = n / h + 6 m / h^2 = (30, 10, 10 - 1200)
+    const double s11 = 30, s22 = 10, s12 = 10 - 1200;
+    const double c = 0.5 * (s11 + s22), rr = std::hypot(0.5 * (s11 - s22), s12);
+    const auto s1 = field_values(f, {Field::StressS1, ShellSurface::Top}, {0.1});
+    QVERIFY(std::abs(s1[0] - (c + rr)) < 1e-9 * rr);
+    QVERIFY_THROWS_EXCEPTION(InputError, field_values(f, {Field::StressS1, ShellSurface::Top}));
+  }
+  void smoothing_keeps_linear_fields_and_damps_spikes() {
+    const auto s = testing::plate_run(11, 3);
+    std::vector<double> linear, spike(s.model.particles.size(), 0.0);
+    for (const Vec3& x : s.model.particles.position) linear.push_back(2 * x[0] - 3 * x[1]);
+    const auto sl = smooth_values(linear, s.model.triangles, 3);
+    for (int j = 3; j < 8; ++j)
+      for (int i = 3; i < 8; ++i) QVERIFY(std::abs(sl[i + 11 * j] - linear[i + 11 * j]) < 1e-12);
+    spike[5 + 11 * 5] = 1.0;
+    const auto ss = smooth_values(spike, s.model.triangles, 1);
+    QVERIFY(ss[5 + 11 * 5] < 0.5 && ss[5 + 11 * 5] > 0.0);
+    double total = 0;
+    for (double v : ss) total += v;
+    QVERIFY(total > 0.9);  // spread, not lost
+  }
+  void section_of_the_plate_is_a_straight_cut() {
+    const auto s = testing::plate_run(21, 3);
+    const Frame& f = s.run.frames.back();
+    const auto uz = field_values(f, {Field::DisplacementZ});
+    const SectionPlane p = section_from_string("x=0.26");
+    QCOMPARE(QString::fromStdString(describe(p)), QString("x = 0.26 m"));
+    const SectionCurve c = section_curve(s.model.particles.position, s.model.triangles, uz, p);
+    QVERIFY(!c.closed);
+    QVERIFY(std::abs(c.arc.back() - 1.0) < 1e-9);  // across the whole plate
+    for (std::size_t k = 0; k < c.points.size(); ++k) {
+      QVERIFY(std::abs(c.points[k][0] - 0.26) < 1e-12);
+      // Linear interpolation of w = -w0 cos(pi x) cos(pi y): error below h^2 / 8 |w''| (h = 0.05)
+      const double w = -0.02 * std::cos(M_PI * 0.26) * std::cos(M_PI * c.points[k][1]);
+      QVERIFY(std::abs(c.values[k] - w) < 0.05 * 0.05 / 8 * 0.02 * M_PI * M_PI * 2);
+    }
+    QVERIFY(
+        section_curve(s.model.particles.position, s.model.triangles, uz, section_from_string("x=3"))
+            .points.empty());
+    QVERIFY_THROWS_EXCEPTION(InputError, section_from_string("w=1"));
+    QVERIFY_THROWS_EXCEPTION(InputError, section_from_string("0,0,0:0,0,0"));
+    const PlotSpec plot = section_plot(c, "Displacement z", "m", describe(p));
+    QCOMPARE(plot.y_title, std::string("Displacement z [mm]"));
+  }
+  // Item 5: a static history is plotted against the iteration step, or refused clearly.
+  void static_history_against_iteration_step() {
+    const auto one = testing::quarter_plate_run(5, 1);
+    try {
+      history_plot(one.run, "centre");
+      QFAIL("no exception");
+    } catch (const InputError& e) {
+      QVERIFY2(std::string(e.what()).find("static run has 1 point") != std::string::npos, e.what());
+    }
+    const auto many = testing::quarter_plate_run(5, 4);
+    const PlotSpec p = history_plot(many.run, "centre", 2);
+    QCOMPARE(p.x_title, std::string("Iteration step [-]"));
+    QCOMPARE(p.series[0].x.front(), 250.0);
+    QCOMPARE(p.series[0].x.back(), 1000.0);
+    QVERIFY(p.series[0].x.front() < p.series[0].x.back());  // never an inverted axis
+    QCOMPARE(p.cursor_x.value(), 750.0);
+    QCOMPARE(p.cursor_label, std::string("frame 2"));
+  }
+  void reaction_plot_and_frame_titles() {
+    const auto s = testing::quarter_plate_run(5, 4);
+    const PlotSpec r = reaction_plot(s.run, "x_max");
+    QCOMPARE(r.y_title, std::string("Reaction force z [kN]"));  // largest component, in kN
+    QCOMPARE(r.series[0].y.back(), -2.5);
+    QVERIFY_THROWS_EXCEPTION(InputError, reaction_plot(s.run, "y_max"));
+    const auto d = testing::plate_run(11, 3);
+    const PlotSpec line = line_plot(d.run, "AB", 1);
+    QVERIFY2(line.title.find("frame 1 of 3, t = 1 ms") != std::string::npos, line.title.c_str());
+    const PlotSpec h = history_plot(d.run, "centre", 2);
+    QCOMPARE(h.cursor_x.value(), 2.0);  // ms, as the axis
   }
   void scene_removes_its_props() {
     const auto s = testing::plate_run(11, 3);

@@ -6,12 +6,15 @@
 namespace shellsph::scene {
 namespace {
 
-vtkSmartPointer<vtkLookupTable> sample(vtkColorTransferFunction* ctf, int entries) {
+vtkSmartPointer<vtkLookupTable> sample(vtkColorTransferFunction* ctf, int entries,
+                                       double from = 0.0, double to = 1.0) {
   auto lut = vtkSmartPointer<vtkLookupTable>::New();
   lut->SetNumberOfTableValues(entries);
   for (int i = 0; i < entries; ++i) {
     double rgb[3];
-    ctf->GetColor(static_cast<double>(i) / (entries - 1), rgb);
+    // Band centres for a few entries (banded contours), end points for a smooth table.
+    const double f = entries > 64 ? static_cast<double>(i) / (entries - 1) : (i + 0.5) / entries;
+    ctf->GetColor(from + (to - from) * f, rgb);
     lut->SetTableValue(i, rgb[0], rgb[1], rgb[2], 1.0);
   }
   lut->SetNanColor(0.5, 0.5, 0.5, 1.0);
@@ -36,14 +39,14 @@ vtkSmartPointer<vtkLookupTable> make_viridis(int entries) {
   return sample(ctf, entries);
 }
 
-vtkSmartPointer<vtkLookupTable> make_cool_to_warm(int entries) {
+vtkSmartPointer<vtkLookupTable> make_cool_to_warm(int entries, double from, double to) {
   // End points of Moreland (2009), "Diverging Color Maps for Scientific Visualization",
   // interpolated in his diverging (Msh) space, which passes through a neutral light grey.
   auto ctf = vtkSmartPointer<vtkColorTransferFunction>::New();
   ctf->SetColorSpaceToDiverging();
   ctf->AddRGBPoint(0.0, 0.230, 0.299, 0.754);
   ctf->AddRGBPoint(1.0, 0.706, 0.016, 0.150);
-  return sample(ctf, entries);
+  return sample(ctf, entries, from, to);
 }
 
 #ifndef SHELLSPH_FONT_FILE

@@ -35,7 +35,48 @@ const FieldRow kFields[] = {
     {Field::ShearQ1, "q1", "Transverse shear q1", "N/m", true},
     {Field::ShearQ2, "q2", "Transverse shear q2", "N/m", true},
     {Field::VonMises, "von_mises", "von Mises stress", "Pa", false},
+    {Field::MembraneN1, "n_1", "Principal membrane force n_I", "N/m", true},
+    {Field::MembraneN2, "n_2", "Principal membrane force n_II", "N/m", true},
+    {Field::MomentM1, "m_1", "Principal moment m_I", "N m/m", true},
+    {Field::MomentM2, "m_2", "Principal moment m_II", "N m/m", true},
+    {Field::StressS1, "stress_1", "Principal stress \u03c3_I", "Pa", true},
+    {Field::StressS2, "stress_2", "Principal stress \u03c3_II", "Pa", true},
 };
+
+// Sign conventions (docs/user-guide.md, "Rendering"): resultants are per unit length in the
+// particle's local frame (1, 2, n); the stress at height z along n is n/h + 12 m z / h^3.
+const char* sign_note_of(Field f) {
+  switch (f) {
+    case Field::MembraneN11:
+      return "n11 > 0: tension along local direction 1";
+    case Field::MembraneN22:
+      return "n22 > 0: tension along local direction 2";
+    case Field::MembraneN12:
+      return "n12 > 0: shear on the +1 face towards +2";
+    case Field::MomentM11:
+      return "m11 > 0: tension on the top (+n) face along 1";
+    case Field::MomentM22:
+      return "m22 > 0: tension on the top (+n) face along 2";
+    case Field::MomentM12:
+      return "m12 > 0: top-face shear on the +1 face towards +2";
+    case Field::ShearQ1:
+      return "q1 > 0: force along +n on the +1 face";
+    case Field::ShearQ2:
+      return "q2 > 0: force along +n on the +2 face";
+    case Field::MembraneN1:
+    case Field::MembraneN2:
+      return "> 0: tension; lines: direction of n_I";
+    case Field::MomentM1:
+    case Field::MomentM2:
+      return "> 0: tension on the top (+n) face; lines: direction of m_I";
+    case Field::StressS1:
+    case Field::StressS2:
+      return "> 0: tension; lines: direction of \u03c3_I";
+    default:
+      break;
+  }
+  return "";
+}
 
 const FieldRow& row(Field f) {
   for (const FieldRow& r : kFields)
@@ -96,9 +137,38 @@ const std::vector<Field>& all_fields() {
 
 FieldInfo field_info(FieldSelection sel) {
   const FieldRow& r = row(sel.field);
-  FieldInfo info{r.key, r.label, r.unit, r.is_signed};
-  if (sel.field == Field::VonMises) info.label += std::string(" (") + to_string(sel.surface) + ")";
+  FieldInfo info{r.key, r.label, r.unit, r.is_signed, sign_note_of(sel.field)};
+  if (sel.field == Field::VonMises || sel.field == Field::StressS1 || sel.field == Field::StressS2)
+    info.label += std::string(" (") + to_string(sel.surface) + ")";
   return info;
+}
+
+int local_directions(Field f) {
+  switch (f) {
+    case Field::MembraneN11:
+    case Field::MomentM11:
+    case Field::ShearQ1:
+      return 1;
+    case Field::MembraneN22:
+    case Field::MomentM22:
+    case Field::ShearQ2:
+      return 2;
+    case Field::MembraneN12:
+    case Field::MomentM12:
+      return 3;
+    default:
+      break;
+  }
+  return is_principal(f) ? 4 : 0;
+}
+
+bool is_principal(Field f) {
+  return f == Field::MembraneN1 || f == Field::MembraneN2 || f == Field::MomentM1 ||
+         f == Field::MomentM2 || f == Field::StressS1 || f == Field::StressS2;
+}
+
+bool is_resultant(Field f) {
+  return static_cast<int>(f) >= static_cast<int>(Field::MembraneN11);
 }
 
 Field field_from_string(const std::string& name, const std::string& path) {
@@ -140,8 +210,69 @@ DisplayUnit display_unit(const std::string& si_unit, double max_abs) {
   return {prefixes[e / 3 + 3] + si_unit, std::pow(10.0, -e)};
 }
 
-std::vector<double> field_values(const Frame& frame, FieldSelection sel) {
+namespace {
+
+// In-plane tensor (s11, s22, s12) of a principal field at particle a.
+Vec3 principal_tensor(const Frame& frame, FieldSelection sel, std::size_t a) {
+  if (sel.field == Field::MembraneN1 || sel.field == Field::MembraneN2) return frame.membrane[a];
+  if (sel.field == Field::MomentM1 || sel.field == Field::MomentM2) return frame.moment[a];
+  return {0, 0, 0};
+}
+
+// Stress (s11, s22, s12) on a shell surface: n / h + z 12 m / h^3 at z = +-h/2 (or 0).
+Vec3 surface_stress(const Vec3& n, const Vec3& m, double h, ShellSurface s) {
+  const double z = s == ShellSurface::Top ? 1.0 : s == ShellSurface::Bottom ? -1.0 : 0.0;
+  return (1.0 / h) * n + (z * 6.0 / (h * h)) * m;
+}
+
+std::pair<double, double> principal_pair(const Vec3& t) {
+  const double c = 0.5 * (t[0] + t[1]);
+  const double r = std::hypot(0.5 * (t[0] - t[1]), t[2]);
+  return {c + r, c - r};
+}
+
+}  // namespace
+
+std::vector<double> principal_angles(const Frame& frame, FieldSelection sel,
+                                     const std::vector<double>& thickness) {
+  require(is_principal(sel.field), "field",
+          "'" + field_info(sel).key + "' has no principal direction");
+  require(!frame.membrane.empty() && frame.moment.size() == frame.membrane.size(), "field",
+          "frame has no resultants for field '" + field_info(sel).key + "'");
+  std::vector<double> out(frame.membrane.size());
+  for (std::size_t a = 0; a < out.size(); ++a) {
+    Vec3 t = principal_tensor(frame, sel, a);
+    if (sel.field == Field::StressS1 || sel.field == Field::StressS2) {
+      require(a < thickness.size() && thickness[a] > 0, "field",
+              "principal stresses need the shell thickness of every particle");
+      t = surface_stress(frame.membrane[a], frame.moment[a], thickness[a], sel.surface);
+    }
+    out[a] = 0.5 * std::atan2(2 * t[2], t[0] - t[1]);
+  }
+  return out;
+}
+
+std::vector<double> field_values(const Frame& frame, FieldSelection sel,
+                                 const std::vector<double>& thickness) {
   const std::string missing = "frame has no values for field '" + field_info(sel).key + "'";
+  if (is_principal(sel.field)) {
+    require(!frame.membrane.empty() && frame.moment.size() == frame.membrane.size(), "field",
+            missing);
+    const bool first = sel.field == Field::MembraneN1 || sel.field == Field::MomentM1 ||
+                       sel.field == Field::StressS1;
+    std::vector<double> out(frame.membrane.size());
+    for (std::size_t a = 0; a < out.size(); ++a) {
+      Vec3 t = principal_tensor(frame, sel, a);
+      if (sel.field == Field::StressS1 || sel.field == Field::StressS2) {
+        require(a < thickness.size() && thickness[a] > 0, "field",
+                "principal stresses need the shell thickness of every particle");
+        t = surface_stress(frame.membrane[a], frame.moment[a], thickness[a], sel.surface);
+      }
+      const auto p = principal_pair(t);
+      out[a] = first ? p.first : p.second;
+    }
+    return out;
+  }
   if (sel.field == Field::VonMises) {
     const std::vector<double>& v = von_mises_array(frame, sel.surface);
     require(!v.empty(), "field", missing);
@@ -178,15 +309,23 @@ std::pair<double, double> finish(std::pair<double, double> r) {
 }
 }  // namespace
 
-std::pair<double, double> field_range(const Frame& frame, FieldSelection sel) {
+std::pair<double, double> field_range(const Frame& frame, FieldSelection sel,
+                                      const std::vector<double>& thickness) {
   auto r = empty_range();
-  extend(r, field_values(frame, sel));
+  extend(r, field_values(frame, sel, thickness));
   return finish(r);
 }
 
-std::pair<double, double> field_range(const std::vector<Frame>& frames, FieldSelection sel) {
+std::pair<double, double> field_range(const std::vector<Frame>& frames, FieldSelection sel,
+                                      const std::vector<double>& thickness) {
   auto r = empty_range();
-  for (const Frame& f : frames) extend(r, field_values(f, sel));
+  for (const Frame& f : frames) extend(r, field_values(f, sel, thickness));
+  return finish(r);
+}
+
+std::pair<double, double> value_range(const std::vector<double>& values) {
+  auto r = empty_range();
+  extend(r, values);
   return finish(r);
 }
 

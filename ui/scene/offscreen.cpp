@@ -15,6 +15,7 @@
 #include <vtkUnsignedCharArray.h>
 
 #include "core/model/errors.hpp"
+#include "ui/scene/display_model.hpp"
 
 namespace shellsph::scene {
 
@@ -133,6 +134,28 @@ Image render_snapshot(const ShellModel& model, const RunResult& run, int frame,
   scene.show(run.frames[index], settings.options, &run);
   scene.reset_camera(settings.camera);
   return win.render();
+}
+
+void render_frames(const ShellModel& model, const RunResult& run, const SnapshotSettings& settings,
+                   const std::function<void(int, const Image&)>& sink) {
+  const int count = static_cast<int>(run.frames.size());
+  require(count > 0, "--animate", "the run has no frames to animate");
+  int widest = 0;
+  double umax = -1;
+  for (int k = 0; k < count; ++k) {
+    const double u = max_displacement({run.frames[k]});
+    if (u > umax) umax = u, widest = k;
+  }
+  OffscreenWindow win(settings.size);
+  apply_default_background(win.renderer());
+  Scene scene(win.renderer());
+  scene.set_model(model, run);
+  scene.show(run.frames[widest], settings.options, &run);
+  scene.reset_camera(settings.camera);
+  for (int k = 0; k < count; ++k) {
+    scene.show(run.frames[k], settings.options, &run);
+    sink(k, win.render());
+  }
 }
 
 Image render_plot(const PlotSpec& spec, ImageSize size) {

@@ -3,6 +3,7 @@
 // Needs the GLX stand-ins of ui/scene/glx_shim.cpp linked into the executable with
 // ENABLE_EXPORTS (see /work/shared/rendering.md and README "Rendering"): the CMake target
 // shellsph_glx_shim provides them.
+#include <functional>
 #include <memory>
 #include <string>
 #include <vector>
@@ -60,6 +61,12 @@ struct SnapshotSettings {
 Image render_snapshot(const ShellModel& model, const RunResult& run, int frame,
                       const SnapshotSettings& settings);
 Image render_plot(const PlotSpec& spec, ImageSize size);
+
+// Renders every frame of `run` with one scene, so one deformation factor and one colour range
+// (pass RangeMode::WholeRun for colours that compare), the camera fitted once to the frame with
+// the largest displacement; `sink(index, image)` receives each image in order.
+void render_frames(const ShellModel& model, const RunResult& run, const SnapshotSettings& settings,
+                   const std::function<void(int, const Image&)>& sink);
 
 // Writes through a temporary file in the same directory, then renames. Throws
 // std::runtime_error naming the file on failure.

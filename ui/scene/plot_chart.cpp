@@ -170,8 +170,32 @@ void show_plot(vtkContextScene* scene, const PlotSpec& spec, double k) {
   const AxisMap mx = axis_map(spec, true), my = axis_map(spec, false);
   style_axis(chart->GetAxis(vtkAxis::BOTTOM), spec.x_title, mx, k);
   style_axis(chart->GetAxis(vtkAxis::LEFT), spec.y_title, my, k);
+  if (!mx.log) {  // the x axis ends where the data ends (VTK would round it up to 1.05, 1.1)
+    vtkAxis* bottom = chart->GetAxis(vtkAxis::BOTTOM);
+    bottom->SetBehavior(vtkAxis::FIXED);
+    bottom->SetRange(mx.lo, mx.hi);
+  }
   int colour = 0;
   for (const Series& s : spec.series) add_series(chart, s, s.reference ? 0 : colour++, mx, my);
+  if (spec.cursor_x) {  // the frame shown: a grey vertical line over the whole y range
+    const double pad = 0.02 * (my.hi - my.lo);
+    Series cursor{spec.cursor_label,
+                  {*spec.cursor_x, *spec.cursor_x},
+                  {my.lo - pad, my.hi + pad},
+                  false,
+                  false};
+    AxisMap flat_y = my;
+    flat_y.log = false;  // already in display units
+    vtkPlot* plot = chart->AddPlot(vtkChart::LINE);
+    plot->SetInputData(table_of(cursor, mx, flat_y), 0, 1);
+    plot->SetLabel(spec.cursor_label);
+    plot->GetPen()->SetColor(110, 110, 118);
+    plot->GetPen()->SetLineType(vtkPen::DASH_LINE);
+    plot->SetWidth(1.5);
+    plot->SetLegendVisibility(false);
+    if (auto* points = vtkPlotPoints::SafeDownCast(plot))
+      points->SetMarkerStyle(vtkPlotPoints::NONE);
+  }
   chart->SetShowLegend(spec.series.size() > 1);
   vtkChartLegend* legend = chart->GetLegend();
   style_text(legend->GetLabelProperties(), static_cast<int>(14 * k));

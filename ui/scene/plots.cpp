@@ -2,9 +2,11 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
 
 #include "core/model/errors.hpp"
 #include "ui/scene/fields.hpp"
+#include "ui/scene/section.hpp"
 
 namespace shellsph::scene {
 namespace {
@@ -79,12 +81,76 @@ void require_displacement_component(Component c, const std::string& path) {
               " is a reaction force; allowed here: ux, uy, uz, umag, rx, ry, rz");
 }
 
-// Legend label of a reference curve: its name (sources can be long citations), shortened.
+// Legend label of a reference curve: its name without parenthesised remarks (sources can be
+// long citations), cut at a word boundary if still long.
 std::string reference_label(const ReferenceCurve& curve) {
+  std::string name;
+  int depth = 0;
+  for (char c : curve.name) {
+    if (c == '(') ++depth;
+    if (depth == 0) name += c;
+    if (c == ')' && depth > 0) --depth;
+  }
+  while (!name.empty() && (name.back() == ' ' || name.back() == ',')) name.pop_back();
   std::string label = "Reference";
-  if (!curve.name.empty()) label += ": " + curve.name;
-  if (label.size() > 40) label = label.substr(0, 37) + "...";
+  if (!name.empty()) label += ": " + name;
+  if (label.size() > 48) {
+    const auto cut = label.rfind(' ', 45);
+    label = label.substr(0, cut == std::string::npos ? 45 : cut) + "\u2026";
+  }
   return label;
+}
+
+bool is_static(const RunResult& run) {
+  return run.input.analysis.type == AnalysisType::Static;
+}
+
+// x values of a record at `times`: the times themselves (dynamic), or the iteration steps of the
+// frames saved at those times (static; pseudo-time means nothing to the user). Returns false
+// when a static time matches no frame.
+bool static_steps(const RunResult& run, const std::vector<double>& times, std::vector<double>& x) {
+  x.clear();
+  for (double t : times) {
+    const Frame* hit = nullptr;
+    for (const Frame& f : run.frames)
+      if (std::abs(f.time - t) <= 1e-9 * std::max(std::abs(t), 1e-30)) hit = &f;
+    if (!hit) return false;
+    x.push_back(static_cast<double>(hit->step));
+  }
+  return true;
+}
+
+// Fills the x data of a time record and the cursor; returns the x axis title (SI unit).
+struct TimeAxis {
+  std::vector<double> x;
+  bool steps = false;
+};
+TimeAxis time_axis(const RunResult& run, const std::vector<double>& times,
+                   const std::string& what) {
+  TimeAxis a;
+  if (is_static(run)) {
+    require(times.size() >= 2, "--plot",
+            what + " of this static run has " + std::to_string(times.size()) +
+                " point(s): a static run records it only at its saved frames (" +
+                std::to_string(run.frames.size()) +
+                " here); plot convergence or line:NAME instead, or save more frames "
+                "(outputs.frame_every_steps)");
+    a.steps = static_steps(run, times, a.x);
+    if (!a.steps) a.x = times;
+  } else {
+    require(times.size() >= 2, "--plot",
+            what + " has " + std::to_string(times.size()) + " point(s); a curve needs two");
+    a.x = times;
+  }
+  return a;
+}
+
+void set_cursor(PlotSpec& spec, const RunResult& run, int frame, bool steps) {
+  if (frame < 0 || frame >= static_cast<int>(run.frames.size())) return;
+  const Frame& f = run.frames[frame];
+  spec.cursor_x = steps ? static_cast<double>(f.step) : f.time;
+  spec.cursor_label = "frame " + std::to_string(frame);
+  spec.title += " (dashed: " + spec.cursor_label + ")";
 }
 
 void add_reference(PlotSpec& spec, const ReferenceCurve* curve, Component c) {
@@ -117,14 +183,22 @@ void scale_axes(PlotSpec& spec, const std::string& x_label, const std::string& x
   spec.y_title = scale_axis(spec, false, component_info(c).label, component_info(c).unit);
 }
 
-}  // namespace
-
-PlotSpec history_plot(const RunResult& run, const std::string& probe) {
-  const ReferenceCurve* curve = find_curve(run, "history:" + probe);
-  return history_plot(run, probe, curve ? curve->component : Component::Uz);
+double max_abs_x(const PlotSpec& spec) {
+  double a = 0.0;
+  for (const Series& s : spec.series)
+    for (double v : s.x) a = std::max(a, std::abs(v));
+  return a;
 }
 
-PlotSpec history_plot(const RunResult& run, const std::string& probe, Component c) {
+}  // namespace
+
+PlotSpec history_plot(const RunResult& run, const std::string& probe, int cursor_frame) {
+  const ReferenceCurve* curve = find_curve(run, "history:" + probe);
+  return history_plot(run, probe, curve ? curve->component : Component::Uz, cursor_frame);
+}
+
+PlotSpec history_plot(const RunResult& run, const std::string& probe, Component c,
+                      int cursor_frame) {
   require_displacement_component(c, "--plot history:" + probe);
   const ProbeHistory* h = nullptr;
   for (const ProbeHistory& x : run.histories)
@@ -133,17 +207,104 @@ PlotSpec history_plot(const RunResult& run, const std::string& probe, Component 
           "the run has no history for probe '" + probe +
               "'; probes with histories: " + names_of_probes(run));
   require(!h->time.empty(), "--plot", "the history of probe '" + probe + "' is empty");
+  const TimeAxis axis = time_axis(run, h->time, "the history of probe '" + probe + "'");
   PlotSpec spec;
   spec.title = "Probe " + probe + ": " + component_info(c).label;
-  spec.x_title = "Time [s]";
   spec.y_title = axis_title(c);
-  Series s{"ShellSPH", h->time, {}, false, false};
+  Series s{"ShellSPH", axis.x, {}, false, false};
   for (std::size_t i = 0; i < h->time.size(); ++i)
     s.y.push_back(component_of(h->displacement[i],
                                i < h->rotation.size() ? h->rotation[i] : Vec3{0, 0, 0}, c));
   spec.series.push_back(std::move(s));
-  add_reference(spec, find_curve(run, "history:" + probe), c);
-  scale_axes(spec, "Time", "s", c);
+  if (!axis.steps) add_reference(spec, find_curve(run, "history:" + probe), c);
+  set_cursor(spec, run, cursor_frame, axis.steps);
+  if (axis.steps) {
+    spec.x_title = "Iteration step [-]";
+    spec.y_title = scale_axis(spec, false, component_info(c).label, component_info(c).unit);
+  } else {
+    const double xs = display_unit("s", max_abs_x(spec)).scale;  // as scale_axes will use
+    scale_axes(spec, "Time", "s", c);
+    if (spec.cursor_x) spec.cursor_x = *spec.cursor_x * xs;
+  }
+  return spec;
+}
+
+PlotSpec reaction_plot(const RunResult& run, const std::string& edge, int cursor_frame) {
+  const ReferenceCurve* curve = find_curve(run, "reaction:" + edge);
+  if (curve) return reaction_plot(run, edge, curve->component, cursor_frame);
+  const ReactionHistory* h = nullptr;
+  for (const ReactionHistory& r : run.reactions)
+    if (r.edge == edge) h = &r;
+  Component c = Component::Fz;
+  if (h) {
+    double best = -1;
+    for (int k = 0; k < 3; ++k) {
+      double m = 0;
+      for (const Vec3& f : h->force) m = std::max(m, std::abs(f[k]));
+      if (m > best) best = m, c = k == 0 ? Component::Fx : k == 1 ? Component::Fy : Component::Fz;
+    }
+  }
+  return reaction_plot(run, edge, c, cursor_frame);
+}
+
+PlotSpec reaction_plot(const RunResult& run, const std::string& edge, Component c,
+                       int cursor_frame) {
+  require(c == Component::Fx || c == Component::Fy || c == Component::Fz, "--plot reaction:" + edge,
+          std::string("component ") + to_string(c) + " is not a force; allowed: fx, fy, fz");
+  const ReactionHistory* h = nullptr;
+  std::string names;
+  for (const ReactionHistory& r : run.reactions) {
+    if (r.edge == edge) h = &r;
+    names += (names.empty() ? "" : ", ") + r.edge;
+  }
+  require(h != nullptr, "--plot",
+          "the run recorded no reaction on edge '" + edge + "'; edges with reactions: " +
+              (names.empty() ? std::string("(none: list them in outputs.reactions)") : names));
+  const TimeAxis axis = time_axis(run, h->time, "the reaction on edge '" + edge + "'");
+  const int k = c == Component::Fx ? 0 : c == Component::Fy ? 1 : 2;
+  PlotSpec spec;
+  spec.title = "Reaction on " + edge + ": " + component_info(c).label;
+  Series s{"ShellSPH", axis.x, {}, false, false};
+  for (const Vec3& f : h->force) s.y.push_back(f[k]);
+  spec.series.push_back(std::move(s));
+  if (!axis.steps) add_reference(spec, find_curve(run, "reaction:" + edge), c);
+  set_cursor(spec, run, cursor_frame, axis.steps);
+  if (axis.steps) {
+    spec.x_title = "Iteration step [-]";
+    spec.y_title = scale_axis(spec, false, component_info(c).label, component_info(c).unit);
+  } else {
+    const double xs = display_unit("s", max_abs_x(spec)).scale;  // as scale_axes will use
+    scale_axes(spec, "Time", "s", c);
+    if (spec.cursor_x) spec.cursor_x = *spec.cursor_x * xs;
+  }
+  return spec;
+}
+
+std::string frame_description(const RunResult& run, int frame) {
+  const int count = static_cast<int>(run.frames.size());
+  if (count == 0) return "no frames";
+  const int k = frame < 0 || frame >= count ? count - 1 : frame;
+  const Frame& f = run.frames[k];
+  char buf[120];
+  if (is_static(run)) {
+    std::snprintf(buf, sizeof buf, "frame %d of %d, iteration step %ld", k, count, f.step);
+  } else {
+    const DisplayUnit du = display_unit("s", std::abs(f.time));
+    std::snprintf(buf, sizeof buf, "frame %d of %d, t = %.4g %s", k, count, f.time * du.scale,
+                  du.unit.c_str());
+  }
+  return buf;
+}
+
+PlotSpec section_plot(const SectionCurve& curve, const std::string& field_label,
+                      const std::string& si_unit, const std::string& what) {
+  require(curve.points.size() >= 2, "--plot", "the section " + what + " does not cut the shell");
+  PlotSpec spec;
+  spec.title = "Section " + what;
+  Series s{field_label, curve.arc, curve.values, false, false};
+  spec.series.push_back(std::move(s));
+  spec.x_title = scale_axis(spec, true, "Arc length along the cut", "m");
+  spec.y_title = scale_axis(spec, false, field_label, si_unit);
   return spec;
 }
 
@@ -170,7 +331,8 @@ PlotSpec line_plot(const RunResult& run, const std::string& line, int frame, Com
   const int k = frame < 0 ? count - 1 : frame;
   require(k < count, "--frame", "line '" + line + "' has frames 0.." + std::to_string(count - 1));
   PlotSpec spec;
-  spec.title = "Line " + line + ": " + component_info(c).label;
+  spec.title =
+      "Line " + line + ": " + component_info(c).label + " (" + frame_description(run, k) + ")";
   spec.x_title = "Arc length [m]";
   spec.y_title = axis_title(c);
   Series s{"ShellSPH", p->arc_length, {}, false, false};
@@ -183,7 +345,7 @@ PlotSpec line_plot(const RunResult& run, const std::string& line, int frame, Com
 
 PlotSpec energy_plot(const RunResult& run) {
   require(!run.energies.empty(), "--plot", "the run recorded no energies");
-  PlotSpec spec{"Energies", "Time [s]", "Energy [J]", false, false, {}};
+  PlotSpec spec{"Energies", "Time [s]", "Energy [J]", false, false, {}, std::nullopt, ""};
   Series kin{"Kinetic", {}, {}, false, false}, strain{"Strain", {}, {}, false, false};
   Series work{"External work", {}, {}, false, false},
       bal{"Balance (K + U - W)", {}, {}, false, false};
@@ -203,7 +365,8 @@ PlotSpec energy_plot(const RunResult& run) {
 PlotSpec convergence_plot(const RunResult& run) {
   require(!run.convergence.empty(), "--plot",
           "the run has no convergence history (only quasi-static runs record one)");
-  PlotSpec spec{"Convergence", "Step [-]", "Relative residual [-]", false, true, {}};
+  PlotSpec spec{"Convergence", "Step [-]", "Relative residual [-]", false, true, {},
+                std::nullopt,  ""};
   Series s{"|f_ext - f_int| / |f_ext|", {}, {}, false, false};
   for (const ConvergenceRecord& r : run.convergence)
     if (r.residual > 0 && std::isfinite(r.residual)) {  // log axis: zero residuals cannot show
@@ -225,7 +388,7 @@ PlotSpec convergence_plot(const RunResult& run) {
 
 PlotSpec error_time_plot(const std::vector<Series>& series, const std::string& title,
                          const std::string& x_title, const std::string& y_title) {
-  PlotSpec spec{title, x_title, y_title, true, true, series};
+  PlotSpec spec{title, x_title, y_title, true, true, series, std::nullopt, ""};
   for (Series& s : spec.series) s.markers = true;
   return spec;
 }

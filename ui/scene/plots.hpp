@@ -7,6 +7,7 @@
 // "Only what the case has": the *_plot builders throw InputError naming what is missing
 // (unknown probe, no history, no energies...) instead of returning an empty panel; a reference
 // curve is added only if the case defines one for that target.
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -29,18 +30,40 @@ struct PlotSpec {
   std::string title;
   std::string x_title, y_title;  // with units in brackets, e.g. "Time [s]"
   bool log_x = false, log_y = false;
-  std::vector<Series> series;  // at least one non-empty series
+  std::vector<Series> series;      // at least one non-empty series
+  std::optional<double> cursor_x;  // plot units: a vertical line at the frame shown
+  std::string cursor_label;        // e.g. "frame 12"
 };
 
 // Displacement / rotation component of probe `probe` against time; with the case's reference
 // curve "history:PROBE" of the same component if there is one. Default component: the one of
-// the reference curve if present, else Uz.
-PlotSpec history_plot(const RunResult& run, const std::string& probe);
-PlotSpec history_plot(const RunResult& run, const std::string& probe, Component component);
+// the reference curve if present, else Uz. Static runs: against the iteration step of the saved
+// frames (their pseudo-time means nothing); a history of fewer than two points is an
+// InputError saying so. `cursor_frame` >= 0 puts a cursor at that frame's time (or step).
+PlotSpec history_plot(const RunResult& run, const std::string& probe, int cursor_frame = -1);
+PlotSpec history_plot(const RunResult& run, const std::string& probe, Component component,
+                      int cursor_frame = -1);
 
-// Component along line `line` at frame `frame` (negative: last frame) against arc length.
+// Total reaction force on edge `edge` against time (static: iteration step), component of the
+// case's reference curve "reaction:EDGE" if there is one, else the largest one; in kN etc.
+PlotSpec reaction_plot(const RunResult& run, const std::string& edge, int cursor_frame = -1);
+PlotSpec reaction_plot(const RunResult& run, const std::string& edge, Component component,
+                       int cursor_frame = -1);
+
+// Component along line `line` at frame `frame` (negative: last frame) against arc length. The
+// title names the frame shown ("frame 12 of 50, t = 1.2 ms").
 PlotSpec line_plot(const RunResult& run, const std::string& line, int frame = -1);
 PlotSpec line_plot(const RunResult& run, const std::string& line, int frame, Component component);
+
+// "frame 12 of 50, t = 1.2 ms" (dynamic) or "frame 12 of 50, iteration step 3400" (static);
+// negative frame: the last.
+std::string frame_description(const RunResult& run, int frame);
+
+// Field values along a section curve (ui/scene/section.hpp) against arc length, in the field's
+// display unit. `what` names the section and frame for the title.
+struct SectionCurve;
+PlotSpec section_plot(const SectionCurve& curve, const std::string& field_label,
+                      const std::string& si_unit, const std::string& what);
 
 // Kinetic, strain energy, external work and the balance (kinetic + strain - external) against
 // time.

@@ -3,18 +3,24 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <limits>
+#include <set>
 #include <vtkActor.h>
 #include <vtkCallbackCommand.h>
 #include <vtkCamera.h>
+#include <vtkCellPicker.h>
+#include <vtkClipPolyData.h>
 #include <vtkDoubleArray.h>
 #include <vtkLightCollection.h>
 #include <vtkLightKit.h>
 #include <vtkLookupTable.h>
+#include <vtkPlane.h>
 #include <vtkPointData.h>
 #include <vtkPolyData.h>
 #include <vtkPolyDataMapper.h>
 #include <vtkPolyDataNormals.h>
 #include <vtkProperty.h>
+#include <vtkRenderWindow.h>
 #include <vtkRenderer.h>
 #include <vtkScalarBarActor.h>
 #include <vtkTextActor.h>
@@ -22,36 +28,62 @@
 
 #include "core/model/errors.hpp"
 #include "ui/scene/colour_maps.hpp"
+#include "ui/scene/display_model.hpp"
 #include "ui/scene/scene_parts.hpp"
 
 namespace shellsph::scene {
 
+double auto_warp_factor(double max_abs_u, double model_size, double fraction) {
+  if (!(max_abs_u > 0) || !std::isfinite(max_abs_u) || !(model_size > 0)) return 1.0;
+  const double raw = fraction * model_size / max_abs_u;
+  if (raw <= 1.0) return 1.0;  // large displacements: true scale, never scaled down
+  const double decade = std::pow(10.0, std::floor(std::log10(raw)));
+  double nice = decade;
+  for (double m : {2.0, 5.0, 10.0})
+    if (m * decade <= raw * (1 + 1e-12)) nice = m * decade;
+  return std::max(1.0, nice);
+}
+
 struct Scene::Impl {
   vtkSmartPointer<vtkRenderer> renderer;  // held so that the destructor can always detach
-  SceneGeometry geometry;
+  SceneGeometry geometry;                 // the model (copy 0)
+  ShellModel model;                       // for the display model (mirror on/off)
+  DisplayModel display;
+  bool display_mirrored = false;
+  bool display_built = false;
   std::string case_name;
   bool static_analysis = false;
   std::vector<ProbeInfo> probes;
   std::vector<SupportSpec> supports;
   bool has_model = false;
   bool bar_visible = true;
+  double auto_warp = std::numeric_limits<double>::infinity();  // ratchets down per model
+  Projection projection = Projection::Auto;
   SceneState state;
+  FieldSelection field;
+  std::vector<Vec3> displayed;  // displayed positions of the last show
+  std::vector<double> values;   // field values (SI) of the last show, per displayed point
+  SectionCurve section;
+  std::string value_unit;  // display unit of the last show
+  double value_scale = 1.0;
 
   vtkSmartPointer<vtkActor> surface = vtkSmartPointer<vtkActor>::New();
   vtkSmartPointer<vtkPolyDataMapper> mapper = vtkSmartPointer<vtkPolyDataMapper>::New();
   vtkSmartPointer<vtkActor> outline;
   vtkSmartPointer<vtkScalarBarActor> bar = vtkSmartPointer<vtkScalarBarActor>::New();
   vtkSmartPointer<vtkTextActor> bar_title = vtkSmartPointer<vtkTextActor>::New();
+  vtkSmartPointer<vtkTextActor> bar_note = vtkSmartPointer<vtkTextActor>::New();
   vtkSmartPointer<vtkTextActor> caption = vtkSmartPointer<vtkTextActor>::New();
-  std::vector<vtkSmartPointer<vtkProp>> annotations;  // probes and supports, rebuilt per frame
-  std::vector<ScaledText> texts;  // caption, bar title and the annotations' texts
+  Triad triad;
+  std::vector<vtkSmartPointer<vtkProp>> annotations;  // rebuilt per frame
+  std::vector<ScaledText> texts;  // caption, bar title, note and the annotations' texts
   unsigned long observer = 0;     // renderer StartEvent -> scale_texts
 
   void add(vtkProp* p) { renderer->AddViewProp(p); }
   void clear_annotations() {
     for (auto& p : annotations) renderer->RemoveViewProp(p);
     annotations.clear();
-    texts.resize(2);  // keep caption and bar title
+    texts.resize(3);  // keep caption, bar title and note
   }
   void take(AnnotationProps a) {
     for (auto& p : a.props) annotations.push_back(p);
@@ -59,11 +91,14 @@ struct Scene::Impl {
   }
   void scale_texts();
   void setup_props();
-  double warp_factor(const Frame& frame, const Warp& warp) const;
-  std::pair<double, double> colour_range(const Frame& f, const SceneOptions& o,
+  void ensure_display(bool mirror);
+  double warp_factor(const Frame& frame, const Warp& warp, const RunResult* run);
+  std::vector<double> values_of(const Frame& f, const SceneOptions& o) const;
+  std::pair<double, double> colour_range(const std::vector<double>& v, const SceneOptions& o,
                                          const RunResult* run) const;
-  void update_annotations(const std::vector<Vec3>& displayed, const SceneOptions& o);
+  void update_annotations(const Frame& frame, const SceneOptions& o, vtkPolyData* shown);
   void update_caption(const Frame& frame, const SceneOptions& o);
+  PickedValue picked(int displayed_index) const;
 };
 
 void style_text(vtkTextProperty* p, int size, bool bold) {
@@ -80,6 +115,13 @@ void apply_default_background(vtkRenderer* renderer) {
   renderer->GradientBackgroundOn();
   renderer->SetBackground(0.68, 0.70, 0.74);   // bottom
   renderer->SetBackground2(0.96, 0.96, 0.97);  // top
+}
+
+void apply_default_lighting(vtkRenderer* renderer) {
+  renderer->AutomaticLightCreationOff();
+  renderer->RemoveAllLights();
+  auto kit = vtkSmartPointer<vtkLightKit>::New();
+  kit->AddLightsToRenderer(renderer);
 }
 
 void Scene::Impl::setup_props() {
@@ -111,26 +153,35 @@ void Scene::Impl::setup_props() {
   bar_title->GetTextProperty()->SetJustificationToRight();
   bar_title->GetTextProperty()->SetVerticalJustificationToBottom();
   bar_title->GetPositionCoordinate()->SetCoordinateSystemToNormalizedViewport();
-  bar_title->SetPosition(0.985, 0.87);
+  bar_title->SetPosition(0.985, 0.905);
+  // The sign convention of the field, right under the bar's title.
+  style_text(bar_note->GetTextProperty(), 13);
+  bar_note->GetTextProperty()->SetJustificationToRight();
+  bar_note->GetTextProperty()->SetVerticalJustificationToTop();
+  bar_note->GetPositionCoordinate()->SetCoordinateSystemToNormalizedViewport();
+  bar_note->SetPosition(0.985, 0.897);
 
   style_text(caption->GetTextProperty(), 15);
   caption->GetTextProperty()->SetLineSpacing(1.25);
   caption->GetTextProperty()->SetVerticalJustificationToTop();
   caption->GetPositionCoordinate()->SetCoordinateSystemToNormalizedViewport();
   caption->SetPosition(0.015, 0.975);
-  texts = {{caption, 15, -1}, {bar_title, 16, -1}};
+  texts = {{caption, 15, -1}, {bar_title, 16, -1}, {bar_note, 13, -1}};
 }
 
 void Scene::Impl::scale_texts() {
   const int* size = renderer->GetSize();
   const double s = std::clamp(std::min(size[0] / 1200.0, size[1] / 800.0), 0.75, 1.5);
+  // Legend rows start right of the orientation triad.
+  const int legend_x = triad.renderer ? static_cast<int>(triad_width_px(size) + 8 * s) : 0;
   for (ScaledText& t : texts) {
     t.actor->GetTextProperty()->SetFontSize(static_cast<int>(std::lround(t.base_size * s)));
     if (t.legend_row >= 0)
-      t.actor->SetDisplayPosition(static_cast<int>(12 * s),
+      t.actor->SetDisplayPosition(legend_x + static_cast<int>(12 * s),
                                   static_cast<int>((10 + 22 * t.legend_row) * s));
   }
   bar->GetLabelTextProperty()->SetFontSize(static_cast<int>(std::lround(14 * s)));
+  sync_triad(triad, renderer);
 }
 
 Scene::Scene(vtkRenderer* renderer) : impl_(std::make_unique<Impl>()) {
@@ -143,10 +194,7 @@ Scene::Scene(vtkRenderer* renderer) : impl_(std::make_unique<Impl>()) {
     static_cast<Impl*>(impl)->scale_texts();
   });
   impl_->observer = renderer->AddObserver(vtkCommand::StartEvent, callback);
-  if (renderer->GetLights()->GetNumberOfItems() == 0) {
-    auto kit = vtkSmartPointer<vtkLightKit>::New();
-    kit->AddLightsToRenderer(renderer);
-  }
+  apply_default_lighting(renderer);
 }
 
 Scene::~Scene() {
@@ -156,8 +204,10 @@ Scene::~Scene() {
   d.renderer->RemoveViewProp(d.surface);
   d.renderer->RemoveViewProp(d.bar);
   d.renderer->RemoveViewProp(d.bar_title);
+  d.renderer->RemoveViewProp(d.bar_note);
   d.renderer->RemoveViewProp(d.caption);
   if (d.outline) d.renderer->RemoveViewProp(d.outline);
+  remove_triad(d.triad);
 }
 
 void Scene::set_model(const ShellModel& model, const RunResult& run) {
@@ -165,6 +215,7 @@ void Scene::set_model(const ShellModel& model, const RunResult& run) {
   const ParticleSet& ps = model.particles;
   require(ps.size() > 0, "model", "has no particles");
   require(!model.triangles.empty(), "model.triangles", "the model has no surface triangulation");
+  d.model = model;
   d.geometry =
       SceneGeometry{ps.position, ps.normal, model.triangles, model.edges, 1.0, model.spacing};
   Vec3 lo = ps.position[0], hi = ps.position[0];
@@ -175,52 +226,86 @@ void Scene::set_model(const ShellModel& model, const RunResult& run) {
   d.static_analysis = run.input.analysis.type == AnalysisType::Static;
   d.probes = run.probes;
   d.supports = run.input.supports;
-  if (d.outline) d.renderer->RemoveViewProp(d.outline);
-  d.outline = make_outline(d.geometry);
+  d.display_built = false;
+  d.auto_warp = std::numeric_limits<double>::infinity();
   d.has_model = true;
 }
 
-double Scene::Impl::warp_factor(const Frame& frame, const Warp& warp) const {
+void Scene::Impl::ensure_display(bool mirror) {
+  if (display_built && display_mirrored == mirror) return;
+  display = make_display_model(model, supports, mirror);
+  display_mirrored = mirror;
+  display_built = true;
+  if (outline) renderer->RemoveViewProp(outline);
+  SceneGeometry g = geometry;
+  g.position = display.position;
+  g.normal = display.normal;
+  g.triangles = display.triangles;
+  outline = make_outline(g);
+}
+
+double Scene::Impl::warp_factor(const Frame& frame, const Warp& warp, const RunResult* run) {
   switch (warp.mode) {
     case WarpMode::True:
+      state.warp_basis = "true";
       return 1.0;
     case WarpMode::Factor:
       require(warp.factor >= 0 && std::isfinite(warp.factor), "warp.factor",
               "must be a finite number >= 0, got " + std::to_string(warp.factor));
+      state.warp_basis = "user";
       return warp.factor;
     case WarpMode::Auto:
       break;
   }
   require(warp.auto_fraction > 0 && warp.auto_fraction <= 1, "warp.auto_fraction",
           "must be in (0, 1], got " + std::to_string(warp.auto_fraction));
-  double umax = 0.0;
-  for (const Vec3& u : frame.displacement) umax = std::max(umax, norm(u));
-  return umax > 0 ? warp.auto_fraction * geometry.size / umax : 1.0;
+  double umax = max_displacement({frame});
+  if (run) umax = std::max(umax, max_displacement(run->frames));
+  state.warp_basis = run ? "run" : "frame";
+  // One factor per model: it only ever decreases (a live run growing its displacements gets a
+  // few 1-2-5 steps down, never a jump up; playback of a finished run never changes it).
+  auto_warp = std::min(auto_warp, auto_warp_factor(umax, display.size, warp.auto_fraction));
+  return auto_warp;
 }
 
-std::pair<double, double> Scene::Impl::colour_range(const Frame& f, const SceneOptions& o,
+std::vector<double> Scene::Impl::values_of(const Frame& f, const SceneOptions& o) const {
+  std::vector<double> v = displayed_values(display, f, o.field);
+  if (o.smooth > 0 && is_resultant(o.field.field))
+    v = smooth_values(v, display.triangles, o.smooth);
+  return v;
+}
+
+std::pair<double, double> Scene::Impl::colour_range(const std::vector<double>& v,
+                                                    const SceneOptions& o,
                                                     const RunResult* run) const {
-  std::pair<double, double> r;
   if (o.range.mode == RangeMode::User) {
     require(o.range.user_min < o.range.user_max, "range", "user minimum must be below the maximum");
     return {o.range.user_min, o.range.user_max};
   }
-  if (o.range.mode == RangeMode::WholeRun && run && !run->frames.empty())
-    r = field_range(run->frames, o.field);
-  else
-    r = field_range(f, o.field);
+  std::pair<double, double> r = value_range(v);
+  if (o.range.mode == RangeMode::WholeRun && run)
+    for (const Frame& f : run->frames) {
+      const auto fr = value_range(values_of(f, o));
+      r = {std::min(r.first, fr.first), std::max(r.second, fr.second)};
+    }
   const double scale = std::max(std::abs(r.first), std::abs(r.second));
-  for (double* v : {&r.first, &r.second})  // round-off "zeros" (1e-14 Pa) would label as such
-    if (std::abs(*v) < 1e-9 * scale) *v = 0.0;
+  for (double* x : {&r.first, &r.second})  // round-off "zeros" (1e-14 Pa) would label as such
+    if (std::abs(*x) < 1e-9 * scale) *x = 0.0;
   const bool diverging = o.colour_map == ColourMapChoice::CoolToWarm ||
                          (o.colour_map == ColourMapChoice::Automatic && state.signed_field);
-  if (diverging) {  // symmetric about zero so that white means zero
-    const double a = std::max(std::abs(r.first), std::abs(r.second));
+  // Signed fields with both signs: symmetric about zero so that white means zero. One-signed
+  // fields keep their own side only ([min, 0] or [0, max]) and the matching half of the map.
+  if (diverging && r.first < 0 && r.second > 0) {
+    const double a = std::max(-r.first, r.second);
     r = {-a, a};
+  } else if (diverging && r.second <= 0 && r.first < 0) {
+    r.second = 0;
+  } else if (diverging && r.first >= 0 && r.second > 0) {
+    r.first = 0;
   }
   if (r.second - r.first <= 1e-12 * std::max(std::abs(r.second), std::abs(r.first))) {
-    const double d = r.second != 0 ? 0.01 * std::abs(r.second) : 1.0;  // constant field
-    r = {r.first - d, r.second + d};
+    const double dd = r.second != 0 ? 0.01 * std::abs(r.second) : 1.0;  // constant field
+    r = {r.first - dd, r.second + dd};
   }
   return r;
 }
@@ -232,14 +317,35 @@ void Scene::show(const Frame& frame, const SceneOptions& o, const RunResult* run
   require(frame.displacement.size() == n, "frame.displacement",
           "has " + std::to_string(frame.displacement.size()) + " entries, the model has " +
               std::to_string(n) + " particles");
+  require(o.bands == 0 || (o.bands >= 2 && o.bands <= 64), "bands",
+          "must be 0 (smooth) or 2..64, got " + std::to_string(o.bands));
+  require(o.smooth >= 0 && o.smooth <= 50, "smooth",
+          "must be 0..50 passes, got " + std::to_string(o.smooth));
   const FieldInfo info = field_info(o.field);
-  const std::vector<double> values = field_values(frame, o.field);
-  require(values.size() == n, "frame", "field '" + info.key + "' has the wrong size");
+  {
+    const std::vector<double> base = field_values(frame, o.field, d.model.particles.thickness);
+    require(base.size() == n, "frame", "field '" + info.key + "' has the wrong size");
+  }
+  if (d.display_built && d.display_mirrored != o.mirror)  // another shape: another factor
+    d.auto_warp = std::numeric_limits<double>::infinity();
+  d.ensure_display(o.mirror);
+  d.field = o.field;
+  d.projection = o.projection;
 
   d.state = SceneState{};
   d.state.signed_field = info.is_signed;
-  d.state.warp_factor = d.warp_factor(frame, o.warp);
-  const auto range = d.colour_range(frame, o, run);
+  d.state.warp_factor = d.warp_factor(frame, o.warp, run);
+  d.state.mirror_copies = static_cast<int>(d.display.copies.size());
+  for (const SymmetryPlane& p : d.display.planes) d.state.mirror_planes.push_back(p.description);
+  d.values = d.values_of(frame, o);
+  d.state.smoothed = o.smooth > 0 && is_resultant(o.field.field);
+  const auto vr = value_range(d.values);
+  d.state.min_value = vr.first;
+  d.state.max_value = vr.second;
+  bool zero = true;
+  for (double v : d.values) zero = zero && (!std::isfinite(v) || v == 0.0);
+  d.state.zero_field = zero && o.range.mode != RangeMode::User;
+  const auto range = d.colour_range(d.values, o, run);
   d.state.range_min = range.first;
   d.state.range_max = range.second;
   const DisplayUnit du =
@@ -247,73 +353,245 @@ void Scene::show(const Frame& frame, const SceneOptions& o, const RunResult* run
   d.state.display_unit = du.unit;
   d.state.display_scale = du.scale;
   d.state.field_label = info.label + " [" + du.unit + "]";
+  d.value_unit = du.unit;
+  d.value_scale = du.scale;
 
-  auto poly = make_surface(d.geometry, frame.displacement, d.state.warp_factor);
+  const std::vector<Vec3> u = displayed_displacements(d.display, frame);
+  const std::size_t nd = d.display.position.size();
+  d.displayed.resize(nd);
+  for (std::size_t i = 0; i < nd; ++i)
+    d.displayed[i] = d.display.position[i] + d.state.warp_factor * u[i];
+
+  SceneGeometry shown = d.geometry;
+  shown.position = d.display.position;
+  shown.normal = d.display.normal;
+  shown.triangles = d.display.triangles;
+  auto poly = make_surface(shown, u, d.state.warp_factor);
   auto scalars = vtkSmartPointer<vtkDoubleArray>::New();
   scalars->SetName(info.key.c_str());
-  scalars->SetNumberOfValues(static_cast<vtkIdType>(n));
-  for (std::size_t i = 0; i < n; ++i)  // display units, so that the bar labels read well
+  scalars->SetNumberOfValues(static_cast<vtkIdType>(nd));
+  for (std::size_t i = 0; i < nd; ++i)  // display units, so that the bar labels read well
     scalars->SetValue(static_cast<vtkIdType>(i),
-                      std::isfinite(values[i]) ? values[i] * du.scale : NAN);
+                      std::isfinite(d.values[i]) ? d.values[i] * du.scale : NAN);
   poly->GetPointData()->SetScalars(scalars);
   auto normals = vtkSmartPointer<vtkPolyDataNormals>::New();
   normals->SetInputData(poly);
   normals->ComputePointNormalsOn();
   normals->ComputeCellNormalsOff();
   normals->SplittingOff();
-  normals->ConsistencyOff();  // the model's triangles are already oriented (CCW from normal)
+  normals->ConsistencyOff();  // the triangles are already oriented (CCW from the normal)
   normals->Update();
+  vtkSmartPointer<vtkPolyData> surface_data = normals->GetOutput();
+  d.section = {};
+  if (o.section.enabled) {
+    require(norm(o.section.normal) > 0, "section.normal", "must not be zero");
+    d.section = section_curve(d.display.position, d.display.triangles, d.values, o.section);
+    if (o.section.clip) {
+      // Clip the displayed (deformed) shape: keep the side opposite to the plane's normal.
+      auto plane = vtkSmartPointer<vtkPlane>::New();
+      plane->SetOrigin(o.section.origin[0], o.section.origin[1], o.section.origin[2]);
+      plane->SetNormal(-o.section.normal[0], -o.section.normal[1], -o.section.normal[2]);
+      auto clip = vtkSmartPointer<vtkClipPolyData>::New();
+      clip->SetInputData(surface_data);
+      clip->SetClipFunction(plane);
+      clip->Update();
+      surface_data = clip->GetOutput();
+      d.state.clipped = true;
+    }
+  }
 
   const bool diverging = o.colour_map == ColourMapChoice::CoolToWarm ||
                          (o.colour_map == ColourMapChoice::Automatic && info.is_signed);
-  auto lut = diverging ? make_cool_to_warm() : make_viridis();
   const double lo = range.first * du.scale, hi = range.second * du.scale;
+  const int entries = o.bands > 0 ? o.bands : 256;
+  vtkSmartPointer<vtkLookupTable> lut;
+  if (diverging) {  // the part of the diverging map this range covers (white = zero)
+    const double a = std::max(std::abs(lo), std::abs(hi));
+    const bool user = o.range.mode == RangeMode::User;
+    lut = make_cool_to_warm(entries, user ? 0.0 : 0.5 + 0.5 * lo / a,
+                            user ? 1.0 : 0.5 + 0.5 * hi / a);
+  } else {
+    lut = make_viridis(entries);
+  }
   lut->SetTableRange(lo, hi);
-  d.mapper->SetInputData(normals->GetOutput());
+  d.mapper->SetInputData(surface_data);
   d.mapper->SetLookupTable(lut);
   d.mapper->SetScalarRange(lo, hi);
-  d.mapper->ScalarVisibilityOn();
+  d.mapper->SetScalarVisibility(!d.state.zero_field);
+  d.surface->GetProperty()->SetColor(0.80, 0.82, 0.86);  // zero field: neutral grey
   d.bar->SetLookupTable(lut);
-  d.bar_title->SetInput(d.state.field_label.c_str());
+  d.bar->SetMaximumNumberOfColors(entries);
+  d.bar->SetNumberOfLabels(o.bands > 0 && o.bands <= 10 ? o.bands + 1 : 5);
+  d.bar_title->SetInput(d.state.zero_field ? (info.label + ": 0 everywhere").c_str()
+                                           : d.state.field_label.c_str());
 
   d.add(d.surface);
   d.bar_visible = o.show_scalar_bar;
-  if (o.show_scalar_bar) {
+  if (o.show_scalar_bar && !d.state.zero_field)
     d.add(d.bar);
-    d.add(d.bar_title);
-  } else {
+  else
     d.renderer->RemoveViewProp(d.bar);
+  if (o.show_scalar_bar) {
+    d.add(d.bar_title);
+    d.bar_note->SetInput(info.sign_note.c_str());
+    if (!info.sign_note.empty())
+      d.add(d.bar_note);
+    else
+      d.renderer->RemoveViewProp(d.bar_note);
+  } else {
     d.renderer->RemoveViewProp(d.bar_title);
+    d.renderer->RemoveViewProp(d.bar_note);
   }
   if (o.show_undeformed)
     d.add(d.outline);
   else
     d.renderer->RemoveViewProp(d.outline);
+  if (o.show_triad)
+    add_triad(d.triad, d.renderer);
+  else
+    remove_triad(d.triad);
 
-  std::vector<Vec3> displayed(n);
-  for (std::size_t i = 0; i < n; ++i)
-    displayed[i] = d.geometry.position[i] + d.state.warp_factor * frame.displacement[i];
-  d.update_annotations(displayed, o);
+  d.update_annotations(frame, o, surface_data);
   d.update_caption(frame, o);
 }
 
-void Scene::Impl::update_annotations(const std::vector<Vec3>& displayed, const SceneOptions& o) {
+void Scene::Impl::update_annotations(const Frame& frame, const SceneOptions& o,
+                                     vtkPolyData* shown) {
   clear_annotations();
+  const int np = display.particles;
   if (o.show_probes && !probes.empty()) {
     std::vector<ProbeMarker> markers;
     for (const ProbeInfo& p : probes) {
-      if (p.particle < 0 || p.particle >= static_cast<int>(displayed.size())) continue;
+      if (p.particle < 0 || p.particle >= np) continue;
       markers.push_back({p.name, displayed[p.particle]});
     }
     take(make_probe_markers(markers, geometry.size));
     state.probe_markers = static_cast<int>(markers.size());
   }
   if (o.show_supports && !supports.empty()) {
+    std::set<std::string> mirrored_edges;  // symmetry edges inside the full shape: not drawn
+    for (const SymmetryPlane& p : display.planes) mirrored_edges.insert(p.edge);
+    SceneGeometry g = geometry;
+    g.position = display.position;
+    g.normal = display.normal;
     int drawn = 0;
-    take(make_support_glyphs(geometry, supports, displayed, drawn));
+    take(make_support_glyphs(g, supports, displayed, static_cast<int>(display.copies.size()), np,
+                             mirrored_edges, drawn));
     state.support_glyphs = drawn;
   }
+  // Minimum and maximum over the displayed surface (the modelled part wins ties).
+  int imin = -1, imax = -1;
+  for (std::size_t i = 0; i < values.size(); ++i) {
+    if (!std::isfinite(values[i])) continue;
+    if (imin < 0 || values[i] < values[imin]) imin = static_cast<int>(i);
+    if (imax < 0 || values[i] > values[imax]) imax = static_cast<int>(i);
+  }
+  if (imin >= 0) state.min_at = picked(imin), state.max_at = picked(imax);
+  if (o.show_extrema && imin >= 0 && !state.zero_field) {
+    std::vector<ExtremumMarker> marks;
+    char buf[96];
+    const double big = std::max(std::abs(values[imin]), std::abs(values[imax]));
+    auto shown = [&](double v) {  // round-off zeros (1e-32 mm) read as 0
+      return std::abs(v) < 1e-9 * big ? 0.0 : v * value_scale;
+    };
+    // A zero end of a one-signed field (a clamped edge of a sagging plate) says nothing.
+    if (shown(values[imax]) != 0.0 || shown(values[imin]) == 0.0) {
+      std::snprintf(buf, sizeof buf, "max %.3g %s", shown(values[imax]), value_unit.c_str());
+      marks.push_back({buf, displayed[imax], true});
+    }
+    if (values[imin] != values[imax] && shown(values[imin]) != 0.0) {
+      std::snprintf(buf, sizeof buf, "min %.3g %s", shown(values[imin]), value_unit.c_str());
+      marks.push_back({buf, displayed[imin], false});
+    }
+    take(make_extremum_markers(marks, display.size));
+  }
+  // Local directions and principal directions: glyphs at sample points of the displayed shape,
+  // turned with the displayed rotation (warp factor x rotation vector).
+  const bool principal = is_principal(o.field.field) && o.show_principal_directions;
+  if (o.show_local_axes || principal) {
+    const std::vector<int> sample = sample_points(displayed, display.size / 14.0);
+    const std::vector<Vec3> rot = displayed_rotations(display, frame);
+    std::vector<double> angle;
+    if (principal) {
+      const std::vector<double> base = principal_angles(frame, o.field, model.particles.thickness);
+      for (std::size_t k = 0; k < display.copies.size(); ++k)
+        for (double a : base) angle.push_back(display.copies[k].s1 * display.copies[k].s2 * a);
+    }
+    std::vector<DirectionGlyph> dirs;
+    for (int i : sample) {
+      const Vec3 r = state.warp_factor * rot[i];
+      const Vec3 t1 = rotate(r, display.tangent1[i]), t2 = rotate(r, display.tangent2[i]);
+      const Vec3 nn = rotate(r, display.normal[i]);
+      if (o.show_local_axes)
+        dirs.push_back({displayed[i], t1, nn, 1}), dirs.push_back({displayed[i], t2, nn, 2});
+      if (principal) {
+        const double a = angle[i];
+        dirs.push_back({displayed[i], std::cos(a) * t1 + std::sin(a) * t2, nn, 0});
+      }
+    }
+    int rows = 0;  // the legend row above the support legend
+    for (const ScaledText& t : texts) rows += t.legend_row >= 0;
+    take(make_direction_glyphs(dirs, display.size, o.show_local_axes ? rows : -1));
+    state.local_axis_glyphs = o.show_local_axes ? static_cast<int>(sample.size()) : 0;
+  }
+  if ((o.iso_lines || o.bands > 0) && !state.zero_field && o.iso_lines) {
+    const int levels = o.bands > 0 ? o.bands - 1 : 9;  // interior band edges
+    take(make_iso_lines(shown, state.range_min * value_scale, state.range_max * value_scale,
+                        levels));
+    state.iso_line_levels = levels;
+  }
+  if (o.section.enabled && section.points.size() > 1) {
+    // The cut line on the displayed (deformed) shape: the section of the displayed points.
+    SectionPlane p = o.section;
+    const SectionCurve cut = section_curve(displayed, display.triangles, values, p);
+    take(make_polyline(cut.points, {0.05, 0.05, 0.05}, 3.0));
+  }
   for (auto& p : annotations) add(p);
+}
+
+PickedValue Scene::Impl::picked(int i) const {
+  PickedValue v;
+  if (i < 0 || i >= static_cast<int>(displayed.size())) return v;
+  v.hit = true;
+  v.particle = display.source(i);
+  v.copy = display.copy_of(i);
+  v.position = displayed[i];
+  v.reference = display.position[i];
+  v.value = values[i];
+  char buf[200];
+  std::snprintf(buf, sizeof buf, "%s = %.4g %s at (%.4g, %.4g, %.4g) m, particle %d%s",
+                field_info(field).key.c_str(), v.value * value_scale, value_unit.c_str(),
+                v.reference[0], v.reference[1], v.reference[2], v.particle,
+                v.copy > 0 ? " (mirrored)" : "");
+  v.text = buf;
+  return v;
+}
+
+PickedValue Scene::value_at(const Vec3& world) const {
+  const Impl& d = *impl_;
+  int best = -1;
+  double dmin = std::numeric_limits<double>::infinity();
+  for (std::size_t i = 0; i < d.displayed.size(); ++i)
+    if (const double dist = norm(d.displayed[i] - world); dist < dmin)
+      dmin = dist, best = static_cast<int>(i);
+  return d.picked(best);
+}
+
+PickedValue Scene::pick(int x, int y) const {
+  const Impl& d = *impl_;
+  if (d.displayed.empty()) return {};
+  auto picker = vtkSmartPointer<vtkCellPicker>::New();
+  picker->SetTolerance(0.002);
+  picker->PickFromListOn();
+  picker->AddPickList(d.surface);
+  if (!picker->Pick(x, y, 0, d.renderer)) return {};
+  double p[3];
+  picker->GetPickPosition(p);
+  return value_at({p[0], p[1], p[2]});
+}
+
+SectionCurve Scene::section() const {
+  return impl_->section;
 }
 
 void Scene::Impl::update_caption(const Frame& frame, const SceneOptions& o) {
@@ -321,7 +599,7 @@ void Scene::Impl::update_caption(const Frame& frame, const SceneOptions& o) {
     renderer->RemoveViewProp(caption);
     return;
   }
-  char line[160];
+  char line[200];
   std::string text = case_name.empty() ? std::string() : case_name + "\n";
   if (static_analysis)  // the time of a quasi-static iteration is a pseudo-time: say so
     std::snprintf(line, sizeof line, "Static, iteration step %ld\n", frame.step);
@@ -331,9 +609,16 @@ void Scene::Impl::update_caption(const Frame& frame, const SceneOptions& o) {
   if (state.warp_factor == 1.0)
     text += "Deformation: true scale";
   else {
-    std::snprintf(line, sizeof line, "Deformation scale: %.3g \u00d7", state.warp_factor);
+    std::snprintf(line, sizeof line, "Deformation scale: %g \u00d7", state.warp_factor);
     text += line;
   }
+  if (!state.mirror_planes.empty()) {
+    text += "\nMirrored about ";
+    for (std::size_t k = 0; k < state.mirror_planes.size(); ++k)
+      text += (k ? ", " : "") + state.mirror_planes[k];
+  }
+  if (state.smoothed) text += "\nSmoothed for presentation (not the computed values)";
+  if (state.clipped) text += "\nClipped at " + describe(o.section);
   caption->SetInput(text.c_str());
   add(caption);
 }
@@ -365,20 +650,32 @@ void Scene::reset_camera(CameraView view) {
       dir = {1, 0, 0};
       break;
   }
+  const bool parallel = d.projection == Projection::Parallel ||
+                        (d.projection == Projection::Auto && view != CameraView::Iso);
   cam->SetFocalPoint(0, 0, 0);
   cam->SetPosition(dir[0], dir[1], dir[2]);
   cam->SetViewUp(up[0], up[1], up[2]);
-  cam->ParallelProjectionOff();
+  cam->SetParallelProjection(parallel);
   cam->SetViewAngle(30.0);
   d.renderer->ResetCamera();
-  cam->Zoom(1.1);
+  // A parallel fit is tighter than a perspective one (it frames the bounding sphere exactly).
+  cam->Zoom(parallel ? 0.92 : 1.1);
   // Shift the model a little to the left, away from the scalar bar on the right.
   cam->SetWindowCenter(d.bar_visible ? 0.07 : 0.0, 0.0);
   d.renderer->ResetCameraClippingRange();
+  d.state.parallel_projection = parallel;
 }
 
 const SceneState& Scene::state() const {
   return impl_->state;
+}
+
+Projection projection_from_string(const std::string& name) {
+  if (name == "auto") return Projection::Auto;
+  if (name == "parallel") return Projection::Parallel;
+  if (name == "perspective") return Projection::Perspective;
+  throw InputError("--projection",
+                   "unknown projection '" + name + "'; allowed: auto, parallel, perspective");
 }
 
 CameraView camera_view_from_string(const std::string& name) {

@@ -17,6 +17,7 @@
 #include "core/model/shell_model.hpp"
 #include "core/simulation/result.hpp"
 #include "ui/scene/fields.hpp"
+#include "ui/scene/section.hpp"
 
 class vtkRenderer;
 
@@ -25,7 +26,7 @@ namespace shellsph::scene {
 // How displacements are scaled for display: x = X + factor * u.
 enum class WarpMode {
   True,    // factor 1
-  Auto,    // largest |u| of the frame = auto_fraction * model size (bounding-box diagonal)
+  Auto,    // one factor per run: auto_warp_factor of the largest |u| over the run's frames
   Factor,  // the user's factor
 };
 struct Warp {
@@ -33,6 +34,12 @@ struct Warp {
   double factor = 1.0;          // WarpMode::Factor only, >= 0
   double auto_fraction = 0.10;  // WarpMode::Auto only, in (0, 1]
 };
+
+// The automatic deformation scale: the largest displacement of the run (max_abs_u) is shown as
+// about `fraction` of the model size (bounding-box diagonal), rounded down to 1, 2 or 5 x 10^k,
+// and never below 1: a run whose largest displacement exceeds fraction x size (10 % by default)
+// is shown at true scale (large deformations are never scaled down). 1 when max_abs_u is 0.
+double auto_warp_factor(double max_abs_u, double model_size, double fraction = 0.10);
 
 enum class RangeMode {
   CurrentFrame,  // min/max of the field in the frame shown
@@ -51,6 +58,9 @@ enum class ColourMapChoice {
 };
 
 enum class CameraView { Iso, Top, Bottom, Front, Back, Left, Right };
+// Auto: parallel (orthographic) for the six axis views, perspective for iso.
+enum class Projection { Auto, Parallel, Perspective };
+Projection projection_from_string(const std::string& name);  // auto|parallel|perspective
 // "iso", "top", "bottom", "front", "back", "left", "right" ("side" = "right").
 CameraView camera_view_from_string(const std::string& name);  // throws InputError
 const char* to_string(CameraView view);
@@ -64,7 +74,30 @@ struct SceneOptions {
   bool show_probes = true;      // markers + labels; drawn only if the run has probes
   bool show_supports = true;    // glyphs on supported edges; drawn only if the run has supports
   bool show_scalar_bar = true;
-  bool show_caption = true;  // case name, frame time and warp factor in the top-left corner
+  bool show_caption = true;      // case name, frame time and warp factor in the top-left corner
+  bool mirror = true;            // reflect about the case's symmetry planes to the full shape
+  bool show_triad = true;        // orientation axes (x, y, z) in the bottom-left corner
+  bool show_local_axes = false;  // glyphs of the local directions 1 (dark) and 2 (light)
+  bool show_extrema = true;      // markers with the values at the field's minimum and maximum
+  bool show_principal_directions = true;  // principal fields: lines along direction I
+  int bands = 0;           // 0: smooth colours; 2..64: that many discrete colour bands
+  bool iso_lines = false;  // dark lines at the band edges (10 levels when bands = 0)
+  // Presentation only: resultant fields averaged over neighbouring particles (`smooth` passes);
+  // the caption says "smoothed for presentation". Never applied to displacements.
+  int smooth = 0;
+  SectionPlane section;  // clip the displayed (deformed) shape and draw the cut line
+  Projection projection = Projection::Auto;  // used by Scene::reset_camera
+};
+
+// A value picked on the displayed surface.
+struct PickedValue {
+  bool hit = false;
+  int particle = -1;        // model particle (the mirrored copy's source particle)
+  int copy = 0;             // 0 = the modelled part, > 0 a mirrored copy
+  Vec3 position{0, 0, 0};   // displayed (deformed, scaled) position
+  Vec3 reference{0, 0, 0};  // reference position of that displayed point
+  double value = 0.0;       // SI units of the field
+  std::string text;         // e.g. "uz = -12.3 mm at (0.25, 0, 0) m, particle 17"
 };
 
 // What the scene actually shows after Scene::show (for status bars and tests).
@@ -75,8 +108,19 @@ struct SceneState {
   double display_scale = 1.0;               // label value = SI value * display_scale
   double warp_factor = 1.0;                 // display scale applied to displacements
   bool signed_field = false;
-  int probe_markers = 0;   // number of probe markers drawn
-  int support_glyphs = 0;  // number of supported edges drawn
+  bool zero_field = false;  // identically zero: no colour bar, "0 everywhere" instead
+  std::string warp_basis;   // "run" (one factor for all frames), "frame", "user", "true"
+  int mirror_copies = 1;    // copies drawn (1 = the model only)
+  std::vector<std::string> mirror_planes;   // e.g. "x = 0"
+  double min_value = 0.0, max_value = 0.0;  // SI, over the displayed surface
+  PickedValue min_at, max_at;               // where they are
+  int probe_markers = 0;                    // number of probe markers drawn
+  int support_glyphs = 0;                   // number of supported edges drawn
+  int local_axis_glyphs = 0;                // points with local-direction glyphs
+  int iso_line_levels = 0;
+  bool smoothed = false;
+  bool clipped = false;
+  bool parallel_projection = false;  // after reset_camera
 };
 
 class Scene {
@@ -95,10 +139,21 @@ class Scene {
   void show(const Frame& frame, const SceneOptions& options, const RunResult* run = nullptr);
 
   // Points the renderer's camera at the model from `view` and fits it to the visible props
-  // (call after show).
+  // (call after show). Parallel or perspective per SceneOptions::projection of the last show.
   void reset_camera(CameraView view);
 
   const SceneState& state() const;
+
+  // The field value at display pixel (x, y) (VTK display coordinates, origin bottom-left):
+  // the displayed particle nearest to the picked surface point. hit = false off the surface.
+  // Needs a renderer in a render window that has been rendered.
+  PickedValue pick(int display_x, int display_y) const;
+  // The field value at the displayed particle nearest to `world` (displayed coordinates).
+  PickedValue value_at(const Vec3& world) const;
+
+  // The section curve of the last show (SceneOptions::section), on the displayed reference
+  // surface, with the field values; empty without a section.
+  SectionCurve section() const;
 
  private:
   struct Impl;
@@ -107,5 +162,9 @@ class Scene {
 
 // Background used by the scene: light grey vertical gradient (ParaView/F3D-like).
 void apply_default_background(vtkRenderer* renderer);
+// Lighting used by the scene (and the desktop preview, so both look the same): replaces the
+// renderer's lights by a light kit (key, fill, back and head lights) and turns VTK's automatic
+// headlight off. Scene's constructor calls it.
+void apply_default_lighting(vtkRenderer* renderer);
 
 }  // namespace shellsph::scene

@@ -7,6 +7,7 @@
 #include <vtkActor2D.h>
 #include <vtkArrowSource.h>
 #include <vtkCellArray.h>
+#include <vtkCleanPolyData.h>
 #include <vtkConeSource.h>
 #include <vtkCoordinate.h>
 #include <vtkCubeSource.h>
@@ -48,8 +49,12 @@ vtkSmartPointer<vtkPolyData> make_surface(const SceneGeometry& g, const std::vec
 }
 
 vtkSmartPointer<vtkActor> make_outline(const SceneGeometry& g) {
+  // Merged first: the seams between mirrored copies are then interior edges, not outline.
+  auto clean = vtkSmartPointer<vtkCleanPolyData>::New();
+  clean->SetInputData(make_surface(g, {}, 0.0));
+  clean->SetTolerance(1e-7);
   auto edges = vtkSmartPointer<vtkFeatureEdges>::New();
-  edges->SetInputData(make_surface(g, {}, 0.0));
+  edges->SetInputConnection(clean->GetOutputPort());
   edges->BoundaryEdgesOn();
   edges->FeatureEdgesOff();
   edges->ManifoldEdgesOff();
@@ -181,8 +186,8 @@ vtkSmartPointer<vtkActor> edge_glyphs(const SceneGeometry& g, const SupportSpec&
   for (std::size_t k = 1; k < ids.size(); ++k)
     length += norm(g.position[ids[k]] - g.position[ids[k - 1]]);
   const double slots = std::max(2.0, length / (2.5 * size));
-  const std::size_t stride = std::max<std::size_t>(
-      1, static_cast<std::size_t>(std::ceil((ids.size() - 1) / slots)));
+  const std::size_t stride =
+      std::max<std::size_t>(1, static_cast<std::size_t>(std::ceil((ids.size() - 1) / slots)));
   auto points = vtkSmartPointer<vtkPoints>::New();
   auto dirs = vtkSmartPointer<vtkDoubleArray>::New();
   dirs->SetNumberOfComponents(3);
@@ -238,7 +243,8 @@ vtkSmartPointer<vtkActor> edge_line(const std::vector<int>& ids, const std::vect
 
 AnnotationProps make_support_glyphs(const SceneGeometry& g,
                                     const std::vector<SupportSpec>& supports,
-                                    const std::vector<Vec3>& displayed, int& edges_drawn) {
+                                    const std::vector<Vec3>& displayed, int copies, int particles,
+                                    const std::set<std::string>& skip, int& edges_drawn) {
   AnnotationProps out;
   auto& props = out.props;
   std::map<std::string, std::string> legend;  // style name -> edges, in name order
@@ -246,9 +252,14 @@ AnnotationProps make_support_glyphs(const SceneGeometry& g,
   for (const SupportSpec& s : supports) {
     auto it = g.edges.find(s.edge);
     if (s.type == SupportType::Free || it == g.edges.end() || it->second.empty()) continue;
+    if (skip.count(s.edge)) continue;
     const SupportStyle st = style_of(s.type);
-    props.push_back(edge_line(it->second, displayed, st.rgb));
-    props.push_back(edge_glyphs(g, s, it->second, displayed));
+    for (int k = 0; k < copies; ++k) {
+      std::vector<int> ids = it->second;
+      for (int& id : ids) id += k * particles;
+      props.push_back(edge_line(ids, displayed, st.rgb));
+      props.push_back(edge_glyphs(g, s, ids, displayed));
+    }
     std::string& names = legend[st.name];
     names += (names.empty() ? "" : ", ") + s.edge;
     ++edges_drawn;

@@ -1,5 +1,6 @@
 #pragma once
 // Internal pieces of the scene (VTK types allowed here; not installed, not for the GUI).
+#include <set>
 #include <string>
 #include <vector>
 #include <vtkSmartPointer.h>
@@ -8,6 +9,8 @@
 
 class vtkActor;
 class vtkActor2D;
+class vtkAxesActor;
+class vtkRenderer;
 class vtkPolyData;
 class vtkProp;
 class vtkTextActor;
@@ -52,11 +55,55 @@ struct ProbeMarker {
 AnnotationProps make_probe_markers(const std::vector<ProbeMarker>& probes, double model_size);
 
 // Glyphs along every supported edge (one style per support type) and a legend in the
-// bottom-left corner. `displayed` are the displayed particle positions; `edges_drawn` counts
-// the edges that got glyphs.
+// bottom-left corner. `g` and `displayed` hold `copies` mirrored copies of `particles` points
+// each (edge ids refer to copy 0); edges in `skip` (symmetry planes inside the mirrored shape)
+// are not drawn. `edges_drawn` counts the model edges that got glyphs.
 AnnotationProps make_support_glyphs(const SceneGeometry& g,
                                     const std::vector<SupportSpec>& supports,
-                                    const std::vector<Vec3>& displayed, int& edges_drawn);
+                                    const std::vector<Vec3>& displayed, int copies, int particles,
+                                    const std::set<std::string>& skip, int& edges_drawn);
+
+// Orientation triad: x, y, z axes in a small renderer over the bottom-left corner of the host
+// renderer's window, turned like the host's camera (sync_triad, called before each render).
+struct Triad {
+  vtkSmartPointer<vtkRenderer> renderer;
+  vtkSmartPointer<vtkAxesActor> axes;
+  vtkRenderer* host = nullptr;
+};
+void add_triad(Triad& t, vtkRenderer* host);  // no-op until the host is in a render window
+void remove_triad(Triad& t);
+void sync_triad(Triad& t, vtkRenderer* host);
+int triad_width_px(const int* window_size);
+
+// Labelled markers at the minimum and maximum of the field.
+struct ExtremumMarker {
+  std::string label;  // "max 12.3 mm"
+  Vec3 position;
+  bool is_max = true;
+};
+AnnotationProps make_extremum_markers(const std::vector<ExtremumMarker>& marks, double model_size);
+
+// Indices of points at least `radius` apart (greedy, in index order).
+std::vector<int> sample_points(const std::vector<Vec3>& points, double radius);
+// v turned by the rotation vector r (Rodrigues).
+Vec3 rotate(const Vec3& r, const Vec3& v);
+
+struct DirectionGlyph {
+  Vec3 position, direction, normal;
+  int kind = 0;  // 1: local direction 1 (arrow), 2: local direction 2 (arrow), 0: principal (line)
+};
+// Arrows for the local directions (1 dark, 2 white; a legend text in bottom-left row
+// `legend_row` if >= 0) and lines for principal directions, lifted a little off the surface on
+// both sides.
+AnnotationProps make_direction_glyphs(const std::vector<DirectionGlyph>& glyphs, double model_size,
+                                      int legend_row);
+
+// Dark iso-lines of the point scalars of `surface` at `levels` equally spaced interior values
+// of [lo, hi].
+AnnotationProps make_iso_lines(vtkPolyData* surface, double lo, double hi, int levels);
+// A polyline through `points`.
+AnnotationProps make_polyline(const std::vector<Vec3>& points, const std::array<double, 3>& rgb,
+                              double width);
 
 // Text style shared by all labels: DejaVuSans, dark grey.
 void style_text(vtkTextProperty* p, int size, bool bold = false);
