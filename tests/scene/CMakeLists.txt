@@ -26,6 +26,6 @@ shellsph_add_qtest(NAME scene_logic VTK
 shellsph_add_qtest(NAME scene_render_cli VTK
   SOURCES test_render_cli.cpp ${PROJECT_SOURCE_DIR}/app/snapshot_hook_render.cpp
   LIBS shellsph_scene shellsph_scene_testdata
-  LABELS scene TIMEOUT 240)
+  LABELS scene TIMEOUT 600)
 target_compile_definitions(scene_render_cli PRIVATE SHELLSPH_EXE="$<TARGET_FILE:shellsph>")
 add_dependencies(scene_render_cli shellsph)

@@ -72,6 +72,20 @@ SectionCurve section_curve(const std::vector<Vec3>& position,
   const double eps = 1e-9 * std::max(scale, 1e-30);
   for (double& d : dist)
     if (std::abs(d) < eps) d = eps;
+  // Coincident points (the seams of mirrored copies) are welded, so that the cut runs on across
+  // them: each point is replaced by the first point at the same place.
+  double extent = 0;
+  for (const Vec3& x : position)
+    extent = std::max({extent, std::abs(x[0]), std::abs(x[1]), std::abs(x[2])});
+  const double q = 1e-9 * std::max(extent, 1e-30);
+  std::map<std::array<long long, 3>, int> first_at;
+  std::vector<int> weld(position.size());
+  for (std::size_t i = 0; i < position.size(); ++i) {
+    const std::array<long long, 3> key{std::llround(position[i][0] / q),
+                                       std::llround(position[i][1] / q),
+                                       std::llround(position[i][2] / q)};
+    weld[i] = first_at.emplace(key, static_cast<int>(i)).first->second;
+  }
   // One crossing point per cut edge (keyed by its vertex pair), one segment per cut triangle.
   using Key = std::pair<int, int>;
   std::map<Key, int> node_of;
@@ -95,7 +109,7 @@ SectionCurve section_curve(const std::vector<Vec3>& position,
   for (const auto& tri : triangles) {
     int cut[2], c = 0;
     for (int e = 0; e < 3 && c < 2; ++e) {
-      const int a = tri[e], b = tri[(e + 1) % 3];
+      const int a = weld[tri[e]], b = weld[tri[(e + 1) % 3]];
       if ((dist[a] > 0) != (dist[b] > 0)) cut[c++] = node(a, b);
     }
     if (c == 2 && cut[0] != cut[1]) adj[cut[0]].push_back(cut[1]), adj[cut[1]].push_back(cut[0]);
