@@ -393,6 +393,15 @@ class SceneLogic : public QObject {
     QVERIFY(
         section_curve(s.model.particles.position, s.model.triangles, uz, section_from_string("x=3"))
             .points.empty());
+    // Across the seams of a mirrored quarter plate: one cut over the whole width, including a
+    // cut exactly along a symmetry plane.
+    const auto q = testing::quarter_plate_run(11);
+    const DisplayModel d = make_display_model(q.model, q.run.input.supports, true);
+    const auto v = displayed_values(d, q.run.frames.back(), {Field::DisplacementZ});
+    for (const char* plane : {"y=0.13", "y=0"}) {
+      const SectionCurve m = section_curve(d.position, d.triangles, v, section_from_string(plane));
+      QVERIFY2(std::abs(m.arc.back() - 1.0) < 1e-6, plane);
+    }
     QVERIFY_THROWS_EXCEPTION(InputError, section_from_string("w=1"));
     QVERIFY_THROWS_EXCEPTION(InputError, section_from_string("0,0,0:0,0,0"));
     const PlotSpec plot = section_plot(c, "Displacement z", "m", describe(p));
