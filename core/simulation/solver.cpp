@@ -83,32 +83,41 @@ std::vector<std::string> Solver::stages() const {
   return s;
 }
 
-void Solver::step(double dt) {
-  const ParticleSet& P = s_.disc.model.particles;
+// Moves the displacements and rotations by a Taylor step of length h from the current velocities
+// and accelerations (eq. 36 with beta = 0; rotations multiplicatively, eq. 39-41), remembering
+// the forces before the move for move_work().
+void Solver::move_state(double h) {
   fext_prev_ = fext_, reaction_prev_ = reaction_, mext_prev_ = mext_;
-  std::vector<Vec3>& du = du_;
   for (std::size_t a = 0; a < n_; ++a) {
-    du[a] = dt * v_[a] + (0.5 * dt * dt) * acc_[a];  // eq. 36 with beta = 0
-    u_[a] = u_[a] + du[a];
-    v_[a] = v_[a] + (0.5 * dt) * acc_[a];  // eq. 37 predictor, gamma = 1/2
-    const Vec3 dphi = dt * omega_[a] + (0.5 * dt * dt) * alpha_[a];
-    dphi_[a] = dphi;
-    if (linear_) {
-      theta_[a] = theta_[a] + dphi;
-    } else {  // eq. 39-41: multiplicative (Rodrigues) update of the normal
-      R_[a] = shell::multiply(shell::rodrigues(dphi), R_[a]);
-      dir_[a] = mat_vec(R_[a], P.normal[a]);
-    }
-    omega_[a] = omega_[a] + (0.5 * dt) * alpha_[a];
+    du_[a] = h * v_[a] + (0.5 * h * h) * acc_[a];
+    u_[a] = u_[a] + du_[a];
+    dphi_[a] = h * omega_[a] + (0.5 * h * h) * alpha_[a];
+    rotate_particle(static_cast<int>(a), dphi_[a]);
   }
-  // Work of the external loads and supports over the step (trapezoidal in the forces).
-  t_ += dt;
-  ++steps_;
-  compute_accelerations();
+}
+
+// Work of the external loads and supports over the last move_state() (trapezoidal in the forces
+// before and after it; call after compute_accelerations()).
+void Solver::move_work() {
   for (std::size_t a = 0; a < n_; ++a) {
     work_ext_ +=
         0.5 * (dot(fext_prev_[a] + fext_[a], du_[a]) + dot(mext_prev_[a] + mext_[a], dphi_[a]));
     work_support_ += 0.5 * dot(reaction_prev_[a] + reaction_[a], du_[a]);
+  }
+}
+
+void Solver::step(double dt) {
+  const ParticleSet& P = s_.disc.model.particles;
+  move_state(dt);
+  for (std::size_t a = 0; a < n_; ++a) {  // eq. 37 predictor, gamma = 1/2
+    v_[a] = v_[a] + (0.5 * dt) * acc_[a];
+    omega_[a] = omega_[a] + (0.5 * dt) * alpha_[a];
+  }
+  t_ += dt;
+  ++steps_;
+  compute_accelerations();
+  move_work();
+  for (std::size_t a = 0; a < n_; ++a) {
     v_[a] = v_[a] + (0.5 * dt) * acc_[a];
     const Vec3 d = linear_ ? P.normal[a] : dir_[a];
     Vec3 w = omega_[a] + (0.5 * dt) * alpha_[a];
@@ -162,29 +171,14 @@ bool Solver::kinetic_damping(double dt) {
   // Back to the peak: x(t - tau) = x - tau v + tau^2 / 2 a (the velocities and accelerations
   // satisfy the supports, so does the move), rotations by the same Taylor step. The energy that
   // the move and the reset take out is booked as dissipated.
-  const ParticleSet& P = s_.disc.model.particles;
   const double before = k0 + strain_energy() - work_ext_ - work_support_;
-  fext_prev_ = fext_, reaction_prev_ = reaction_, mext_prev_ = mext_;
-  for (std::size_t a = 0; a < n_; ++a) {
-    du_[a] = (-tau) * v_[a] + (0.5 * tau * tau) * acc_[a];
-    u_[a] = u_[a] + du_[a];
-    dphi_[a] = (-tau) * omega_[a] + (0.5 * tau * tau) * alpha_[a];
-    if (linear_) {
-      theta_[a] = theta_[a] + dphi_[a];
-    } else {
-      R_[a] = shell::multiply(shell::rodrigues(dphi_[a]), R_[a]);
-      dir_[a] = mat_vec(R_[a], P.normal[a]);
-    }
-    v_[a] = {0, 0, 0}, omega_[a] = {0, 0, 0};
-  }
+  move_state(-tau);
+  std::fill(v_.begin(), v_.end(), Vec3{0, 0, 0});
+  std::fill(omega_.begin(), omega_.end(), Vec3{0, 0, 0});
   s_.constraints.field.project(v_, true, nullptr);  // prescribed support velocities stay
   s_.constraints.rotation_field.project(omega_, true, nullptr);
   compute_accelerations();
-  for (std::size_t a = 0; a < n_; ++a) {
-    work_ext_ +=
-        0.5 * (dot(fext_prev_[a] + fext_[a], du_[a]) + dot(mext_prev_[a] + mext_[a], dphi_[a]));
-    work_support_ += 0.5 * dot(reaction_prev_[a] + reaction_[a], du_[a]);
-  }
+  move_work();
   kd_k2_ = 0, kd_k1_ = kinetic_energy();
   dissipated_ += before - (kd_k1_ + strain_energy() - work_ext_ - work_support_);
   return true;

@@ -187,6 +187,8 @@ class Solver {
   void compute_accelerations();
   void residual_vectors(std::vector<Vec3>& rt, std::vector<Vec3>& rr) const;
   void rotate_particle(int a, const Vec3& dphi);
+  void move_state(double h);
+  void move_work();
   int newton(double tol, int max_iterations, solve::LinearSolver method,
              solve::ConstrainedSolve& cs, ImplicitReport& rep,
              const std::function<void(int, double)>& progress, std::string& why);

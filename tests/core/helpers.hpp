@@ -19,13 +19,17 @@ using shellsph::boundary::Mat3;
 
 constexpr double kPi = 3.14159265358979323846;
 
+inline Case named_case(const std::string& name) {  // every case has a name (validate_case)
+  Case c;
+  c.name = name;
+  return c;
+}
+
 // Geometry of each shape with the paper's proportions, scaled to about 1 m, and a particle
 // count that keeps the tests fast.
 inline Case shape_case(GeometryType type, Portion portion, int count_u, int count_v,
                        int order = 2) {
-  Case c;
-  c.name = "test";  // every case has a name (validate_case)
-  c.name = "test";
+  Case c = named_case("test");
   auto& g = c.geometry;
   g.type = type;
   g.portion = portion;
@@ -73,9 +77,7 @@ inline Case shape_case(GeometryType type, Portion portion, int count_u, int coun
 // Clamped square plate of side a (full: edges x/y min/max clamped; quarter: x_min, y_min
 // symmetry) with a uniform fixed pressure q against the normal.
 inline Case clamped_plate(Portion portion, int count, double a, double d, double q) {
-  Case c;
-  c.name = "test";  // every case has a name (validate_case)
-  c.name = "clamped_plate";
+  Case c = named_case("clamped_plate");
   c.geometry.type = GeometryType::Plate;
   c.geometry.portion = portion;
   c.geometry.size_x = c.geometry.size_y = a;
@@ -98,8 +100,7 @@ inline Case clamped_plate(Portion portion, int count, double a, double d, double
 // the rim supported as given, the 4.1369 MPa pressure (following the normal when asked);
 // discretisation and analysis are the caller's.
 inline Case benchmark_cap(shellsph::SupportType rim, bool follower = false) {
-  Case c;
-  c.name = "test";  // every case has a name (validate_case)
+  Case c = named_case("test");
   c.geometry.type = GeometryType::SphericalCap, c.geometry.portion = Portion::Quarter;
   c.geometry.radius = 0.56566, c.geometry.half_angle_deg = 26.67, c.geometry.thickness = 0.010414;
   c.material = {7.2395e10, 0.3, 2618.3, 5.0 / 6};

@@ -23,6 +23,7 @@
 #include "core/model/errors.hpp"
 #include "core/simulation/simulation.hpp"
 #include "core/validate/validate_case.hpp"
+#include "strip_case.hpp"
 #include "tests/support/result_row.hpp"
 
 using namespace shellsph;
@@ -30,8 +31,7 @@ namespace fs = std::filesystem;
 
 namespace {
 
-constexpr double kL = 1.0, kB = 0.2, kT = 0.05, kE = 1e9;
-constexpr double kI = kB * kT * kT * kT / 12, kA = kB * kT, kG = kE / 2, kK = 5.0 / 6;
+using namespace strip_case;
 constexpr int kNx = 20, kNy = 4;
 
 void write_strip_obj(const fs::path& file) {
@@ -64,14 +64,9 @@ Case strip(const fs::path& obj) {
   c.name = "mesh_strip";
   c.geometry.type = GeometryType::Mesh;
   c.geometry.mesh_file = obj.string();
-  c.geometry.thickness = kT;
-  c.material = {kE, 0.0, 1000.0, kK};
   c.discretisation.spacing = kL / kNx;
+  c = strip_case::with_strip_model(c);
   c.supports.push_back({"root", SupportType::Clamped});
-  c.analysis.type = AnalysisType::Static;
-  c.analysis.static_method = StaticMethod::Implicit;
-  c.analysis.nonlinear = false;
-  c.analysis.tol_residual = 1e-10;
   c.outputs.probes.push_back({"tip", {kL / 2, 0, 0}});
   return c;
 }

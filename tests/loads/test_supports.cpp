@@ -25,25 +25,16 @@
 #include "core/simulation/simulation.hpp"
 #include "core/simulation/solver.hpp"
 #include "helpers.hpp"
+#include "strip_case.hpp"
 
 using namespace shellsph;
 
 namespace {
 
-constexpr double kL = 1.0, kB = 0.2, kT = 0.05, kE = 1e9;
-constexpr double kI = kB * kT * kT * kT / 12, kA = kB * kT, kG = kE / 2, kK = 5.0 / 6;
+using namespace strip_case;
 
-Case strip(int count_u = 21, int count_v = 5) {
-  Case c;
-  c.name = "strip";
-  c.geometry.type = GeometryType::Plate;
-  c.geometry.size_x = kL, c.geometry.size_y = kB, c.geometry.thickness = kT;
-  c.material = {kE, 0.0, 1000.0, kK};
-  c.discretisation.count_u = count_u, c.discretisation.count_v = count_v;
-  c.analysis.type = AnalysisType::Static;
-  c.analysis.static_method = StaticMethod::Implicit;
-  c.analysis.nonlinear = false;
-  c.analysis.tol_residual = 1e-10;
+Case strip(int count_u = 21, int count_v = 5) {  // no supports; probes at the centre and the tip
+  Case c = strip_case::plate(count_u, count_v);
   c.outputs.probes.push_back({"mid", {0, 0, 0}});
   c.outputs.probes.push_back({"tip", {kL / 2, 0, 0}});
   return c;
