@@ -205,71 +205,79 @@ def part_scaling(exe, lines):
         lines.append(f"\nLog-log slope of CPU time against particles ({pts[0][0]} to {pts[-1][0]}): **{slope:.2f}**.\n")
 
 
+def coarsest(levels, run, tol):
+    """The coarsest of `levels` (coarse to fine) whose error meets `tol`: run(level) returns
+    (error, cpu seconds, description). The finest tried is returned, marked, when none meets it."""
+    for level in levels:
+        err, cpu, what = run(level)
+        print(f"  {what}: error {err:.3%}, {cpu:.2f} s CPU", file=sys.stderr, flush=True)
+        if err <= tol:
+            return err, cpu, what, True
+    return err, cpu, what, False
+
+
+def ratio_row(lines, name, tol, ours, theirs, la):
+    e1, c1, w1, ok1 = ours
+    e2, c2, w2, ok2 = theirs
+    ratio = f"**{c1 / c2:.2f}**" if ok1 and ok2 else "not comparable: " + (
+        "ShellSPH" if not ok1 else "CalculiX") + " did not meet the tolerance"
+    mark = lambda e, ok: f"{e:.2%}" + ("" if ok else " (not met)")
+    lines.append(f"| {name} | {tol:.0%} | {w1} | {mark(e1, ok1)} | {c1:.2f} | {w2} | {mark(e2, ok2)} | "
+                 f"{c2:.2f} | {ratio} | {la:.1f} |")
+    print(lines[-1], file=sys.stderr, flush=True)
+
+
 def part_ratio(exe, lines):
     lines.append("### ShellSPH / CalculiX at the same accuracy\n")
     lines.append("CalculiX 2.20 (Debian calculix-ccx), S8R whole models (its shells expand to solids, so no "
-                 "symmetry planes), the coarsest mesh meeting the tolerance; ShellSPH quarter or octant models, "
-                 "linear implicit. CPU = whole process, one thread, each pair run back to back.\n")
+                 "symmetry planes); ShellSPH quarter or octant models of the shipped cases, linear implicit. "
+                 "For each program the coarsest of a refinement sequence whose error against the one "
+                 "reference of the row meets the tolerance (a row says when none did). CPU = whole "
+                 "process of that run, one thread, the two programs run back to back.\n")
     lines.append("| case | tolerance | ShellSPH model | error | CPU [s] | CalculiX mesh | error | CPU [s] | ratio | load avg |")
     lines.append("|---|---|---|---|---|---|---|---|---|---|")
-    # roof: B vertical against -0.3024 ft (the Kirchhoff-Love value used by the case's references)
-    la = load()
-    js, out, cpu, _, _ = shellsph(exe, os.path.join(CASES, "scordelis_lo_roof.json"),
-                                  {"analysis.static_method": "implicit", "discretisation.spacing": 0.5})
-    err = max(abs(r["rel_error"]) for r in js["reference"] if "B" in r["quantity"])
+
+    def ours(case, sets, probe, ref, unit):
+        def run(h):
+            js, _, cpu, _, _ = shellsph(exe, os.path.join(CASES, case),
+                                        dict(sets, **{"discretisation.spacing": h}))
+            w = js["probes"][probe]["u"][2]
+            return abs(w - ref) / abs(ref), cpu, f"spacing {h:g} {unit}, {js['particles']} particles"
+        return run
+
+    def theirs(model, describe, ref):
+        def run(n):
+            v, cpu, _, _, nn = model(n)
+            return abs(abs(v) - abs(ref)) / abs(ref), cpu, f"{describe(n)} S8R, {nn} nodes"
+        return run
+
+    # Scordelis-Lo roof: B vertical against -0.3024 ft (MacNeal-Harder)
     ref = -0.3024 * 0.3048
-    v, ccpu, _, _, nn = ccx_roof(4)
-    cerr = abs(v - ref) / abs(ref)
-    lines.append(f"| Scordelis-Lo B | 1 % | spacing 0.5 m, {js['particles']} particles | {err:.2%} | {cpu:.2f} | "
-                 f"8 x 8 S8R, {nn} nodes | {cerr:.2%} | {ccpu:.2f} | **{cpu / ccpu:.2f}** | {la:.1f} |")
-    print(lines[-1], file=sys.stderr, flush=True)
-    # thin plate
     la = load()
-    js, out, cpu, _, _ = shellsph(exe, os.path.join(CASES, "clamped_plate.json"),
-                                  {"geometry.thickness": 0.01, "references.0.expected": -0.0692273,
-                                   "analysis.static_method": "implicit", "analysis.nonlinear": "false",
-                                   "discretisation.spacing": 0.03125})
-    err = max(abs(r["rel_error"]) for r in js["reference"])
-    D = 2e11 * 0.01 ** 3 / (12 * (1 - 0.09))
-    ref = 0.00126532 * 1e6 / D
-    v, ccpu, _, _, nn = ccx_plate(24, 0.01)
-    cerr = abs(v - ref) / ref
-    lines.append(f"| thin plate d/a = 0.01 | 1 % | spacing a/32, {js['particles']} particles | {err:.2%} | {cpu:.2f} | "
-                 f"48 x 48 S8R, {nn} nodes | {cerr:.2%} | {ccpu:.2f} | **{cpu / ccpu:.2f}** | {la:.1f} |")
-    print(lines[-1], file=sys.stderr, flush=True)
-    # pinched cylinder, octant: x in [0, L/2] (x_min diaphragm? the cylinder starts at the end), phi in [0, 90]
+    a = coarsest((1.0, 0.7, 0.5, 0.35), ours("scordelis_lo_roof.json", {"analysis.static_method": "implicit"},
+                                             "B", ref, "m"), 0.01)
+    b = coarsest((1, 2, 3, 4, 6), theirs(ccx_roof, lambda n: f"{2 * n} x {2 * n}", ref), 0.01)
+    ratio_row(lines, "Scordelis-Lo B", 0.01, a, b, la)
+    # thin clamped plate d/a = 0.01: centre deflection against the Mindlin series value
+    ref = -0.0692273
     la = load()
+    a = coarsest((0.0625, 0.05, 0.04, 0.03125, 0.025),
+                 ours("clamped_plate.json", {"geometry.thickness": 0.01, "references": "[]",
+                                             "analysis.static_method": "implicit", "analysis.nonlinear": "false"},
+                      "centre", ref, "m"), 0.01)
+    b = coarsest((6, 8, 12, 16, 24, 32), theirs(lambda n: ccx_plate(n, 0.01), lambda n: f"{2 * n} x {2 * n}", ref),
+                 0.01)
+    ratio_row(lines, "thin plate d/a = 0.01", 0.01, a, b, la)
+    # pinched cylinder with rigid diaphragms: radial deflection under a load
     ref = 1.8248e-5
-    best = None
-    for count in (13, 17, 21):
-        sets = {"geometry.type": "cylinder", "geometry.portion": "quarter", "geometry.radius": 300,
-                "geometry.length": 600, "geometry.half_angle_deg": 90, "geometry.thickness": 3,
-                "material.youngs_modulus": 3e6, "material.poisson_ratio": 0.3,
-                "discretisation.count_u": count, "discretisation.count_v": count,
-                "analysis.static_method": "implicit", "analysis.nonlinear": "false", "references": "[]",
-                "reference_curves": "[]", "outputs.lines": "[]",
-                "supports": '[{"edge":"x_min","type":"rigid_diaphragm"},{"edge":"x_max","type":"symmetry"},'
-                            '{"edge":"phi_min","type":"symmetry"},{"edge":"phi_max","type":"symmetry"}]',
-                "loads": '[{"type":"point_force","direction":[0,0,-0.25],"location":[300,0,300]}]',
-                "outputs.probes": '[{"name":"load","location":[300,0,300]}]'}
-        try:
-            js, out, cpu, _, _ = shellsph(exe, os.path.join(CASES, "scordelis_lo_roof.json"), sets)
-        except RuntimeError as e:
-            lines.append(f"\n(pinched cylinder not run: {str(e)[:300]})\n")
-            return
-        w = abs(js["probes"]["load"]["u"][2])
-        err = abs(w - ref) / ref
-        best = (count, js["particles"], err, cpu)
-        if err <= 0.02:
-            break
-    v, ccpu, _, _, nn = ccx_pinched(8)
-    cerr = abs(v - ref) / ref
-    lines.append(f"| pinched cylinder | 2 % | octant {best[0]} x {best[0]}, {best[1]} particles | {best[2]:.2%} | "
-                 f"{best[3]:.2f} | 16 x 32 S8R, {nn} nodes | {cerr:.2%} | {ccpu:.2f} | **{best[3] / ccpu:.2f}** | {la:.1f} |")
-    print(lines[-1], file=sys.stderr, flush=True)
-    lines.append("\nReferences: roof B -0.3024 ft (MacNeal-Harder), thin plate Kirchhoff 0.00126532 q a^4 / D "
-                 "(the Mindlin value of the case's reference is 0.12 % above it), pinched cylinder 1.8248e-5 "
-                 "(MacNeal-Harder).\n")
+    la = load()
+    a = coarsest((29.4, 19.6, 14.7, 11.8, 9.8, 7.35),
+                 ours("pinched_cylinder.json", {}, "load", ref, "m"), 0.02)
+    b = coarsest((8, 12, 16, 24), theirs(ccx_pinched, lambda n: f"{2 * n} x {4 * n}", ref), 0.02)
+    ratio_row(lines, "pinched cylinder", 0.02, a, b, la)
+    lines.append("\nReferences: roof B -0.3024 ft (MacNeal-Harder), thin plate -0.0692273 m (the Mindlin series "
+                 "value of the case with d/a = 0.01; Kirchhoff's 0.00126532 q a^4 / D is 0.12 % below it), "
+                 "pinched cylinder 1.8248e-5 (MacNeal-Harder).\n")
 
 
 def elastica(alpha):

@@ -4,15 +4,21 @@
 #include <cmath>
 #include <cstdlib>
 #include <ctime>
+#include <iomanip>
 #include <sstream>
 
 namespace shellsph::solve {
 namespace {
 
 std::string megabytes(double bytes) {
+  // Fixed notation (a log read by scripts: 1720 MB, never 1.72e+03 MB), two significant
+  // figures below 10 MB.
   std::ostringstream o;
-  o.precision(bytes < 1e8 ? 2 : 3);
-  o << bytes / 1e6 << " MB";
+  o << std::fixed
+    << std::setprecision(bytes < 1e6   ? 2
+                         : bytes < 1e7 ? 1
+                                       : 0)
+    << bytes / 1e6 << " MB";
   return o.str();
 }
 
