@@ -269,7 +269,7 @@ def part_ratio(exe, lines):
                  0.01)
     ratio_row(lines, "thin plate d/a = 0.01", 0.01, a, b, la)
     # pinched cylinder with rigid diaphragms: radial deflection under a load
-    ref = 1.8248e-5
+    ref = -1.8248e-5  # inward: -z at the loaded generator of the octant
     la = load()
     a = coarsest((29.4, 19.6, 14.7, 11.8, 9.8, 7.35),
                  ours("pinched_cylinder.json", {}, "load", ref, "m"), 0.02)
