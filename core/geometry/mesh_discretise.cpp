@@ -130,6 +130,7 @@ Discretised discretise_mesh(const PreparedMesh& pm, double thickness, const Disc
   const int per_triangle = one_point ? 1 : 3;
   for (const auto& [name, tris] : pm.regions) {
     auto& list = out.regions[name];
+    m.regions[name] = tris;  // model.triangles are the mesh's triangles, in order
     for (int ti : tris)
       for (int k = 0; k < per_triangle; ++k) list.push_back(per_triangle * ti + k);
   }

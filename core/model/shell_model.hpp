@@ -48,6 +48,11 @@ struct ShellModel {
   // Surface triangulation over particle indices (for display and exports), counter-clockwise
   // seen from the normal side.
   std::vector<std::array<int, 3>> triangles;
+  // Named surface regions (the physical surface groups of an imported mesh; none on the
+  // parametric shapes): indices into `triangles` of each region. For display and picking; the
+  // loads read the regions' stress points (geometry::Discretised::regions). Not kept in projects
+  // (a reopened project rebuilds its model from the case).
+  std::map<std::string, std::vector<int>> regions;
   double spacing = 0.0;  // m, nominal particle spacing
   bool flat = false;     // all normals equal: curvature terms can be skipped
 };
