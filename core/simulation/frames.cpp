@@ -1,6 +1,7 @@
 // Saved states: displacements, rotations, and stress resultants averaged to the particles.
 #include <cmath>
 
+#include "core/simulation/particle_average.hpp"
 #include "core/simulation/solver.hpp"
 
 namespace shellsph {
@@ -23,7 +24,8 @@ Frame Solver::snapshot() const {
     fr.displacement[a] = field_displacement(static_cast<int>(a));
     fr.rotation[a] = field_rotation(static_cast<int>(a));
   }
-  // Resultants at the stress points, then |N|-weighted averages at the particles.
+  // Resultants at the stress points, averaged to the particles in each particle's frame
+  // (particle_average.hpp).
   shell::Resultants res;
   shell::Forces tmp;
   std::vector<Vec3> x(n_), d(n_);
@@ -34,23 +36,12 @@ Frame Solver::snapshot() const {
   }
   s_.kernel->compute(linear_ ? shell::Kinematics::Linear : shell::Kinematics::Nonlinear, x, d, 0, 0,
                      tmp, &res);
-  const shell::Tables& T = s_.kernel->tables();
-  fr.membrane.assign(n_, {0, 0, 0}), fr.moment.assign(n_, {0, 0, 0}), fr.shear.assign(n_, {0, 0});
-  std::vector<double> wsum(n_, 0.0);
-  for (std::size_t s = 0; s < T.weight.size(); ++s)
-    for (int k = T.nb.offset[s]; k < T.nb.offset[s + 1]; ++k) {
-      const int a = T.nb.index[k];
-      const double w = T.weight[s] * std::abs(T.N[k]);
-      fr.membrane[a] = fr.membrane[a] + w * res.membrane[s];
-      fr.moment[a] = fr.moment[a] + w * res.moment[s];
-      fr.shear[a][0] += w * res.shear[s][0], fr.shear[a][1] += w * res.shear[s][1];
-      wsum[a] += w;
-    }
+  ParticleResultants avg =
+      average_to_particles(s_.kernel->tables(), P, s_.disc.model.stress_points, res);
+  fr.membrane = std::move(avg.membrane), fr.moment = std::move(avg.moment);
+  fr.shear = std::move(avg.shear);
   fr.von_mises_top.resize(n_), fr.von_mises_mid.resize(n_), fr.von_mises_bottom.resize(n_);
   for (std::size_t a = 0; a < n_; ++a) {
-    const double inv = wsum[a] > 0 ? 1.0 / wsum[a] : 0.0;
-    fr.membrane[a] = inv * fr.membrane[a], fr.moment[a] = inv * fr.moment[a];
-    fr.shear[a][0] *= inv, fr.shear[a][1] *= inv;
     const double h = P.thickness[a];
     const Vec3 sm = (1.0 / h) * fr.membrane[a], sb = (6.0 / (h * h)) * fr.moment[a];
     // top = +h/2 along the normal: bending stress 12 m z / h^3 = +6 m / h^2
