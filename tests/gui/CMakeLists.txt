@@ -14,6 +14,10 @@ add_dependencies(test_gui_study shellsph)
 shellsph_add_qtest(NAME test_gui_post SOURCES test_gui_post.cpp gui_test_support.cpp
   LIBS shellsph_desktop GL TIMEOUT 900 LABELS gui
   ENV SHELLSPH_SCREENSHOT_DIR=${CMAKE_CURRENT_BINARY_DIR})
+# Issue 14: pick an edge or region in the view, attach a support or a load to it.
+shellsph_add_qtest(NAME test_gui_attach SOURCES test_gui_attach.cpp gui_test_support.cpp
+  LIBS shellsph_desktop GL TIMEOUT 300 LABELS gui
+  ENV SHELLSPH_SCREENSHOT_DIR=${CMAKE_CURRENT_BINARY_DIR})
 shellsph_add_qtest(NAME test_gui_live_budget SOURCES test_gui_live_budget.cpp
   LIBS shellsph_desktop TIMEOUT 60 LABELS gui)
 # Benchmark, not a test (bench_gui_live.sh runs it and writes docs/performance.md).

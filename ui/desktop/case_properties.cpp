@@ -242,6 +242,77 @@ QStringList edge_name_list(const Case& c) {
   return out;
 }
 
+namespace {
+
+// The schema row of a list item's field ("supports", 3, "edge"); throws when there is none.
+const schema::Field& row(const std::string& section, std::size_t item, const std::string& key) {
+  const schema::Located at = schema::locate(section + "." + std::to_string(item) + "." + key);
+  if (!at.field) throw std::logic_error("no schema row for " + section + "." + key);
+  return *at.field;
+}
+
+void set_text(Case& c, const std::string& section, std::size_t item, const std::string& key,
+              const std::string& value) {
+  if (!row(section, item, key).set(c, item, Value(value)))
+    throw std::invalid_argument(section + "." + std::to_string(item) + "." + key + ": '" + value +
+                                "' is not allowed");
+}
+
+// The item `option` appended to `c` on `name`, its fields set; false (and `c` as it may now
+// be, the caller discards it) when the schema says the target's field does not apply to it.
+bool append(Case& c, const AttachOption& o, AttachTarget target, const std::string& name) {
+  if (o.support) {
+    const std::size_t i = c.supports.size();
+    c.supports.emplace_back();
+    set_text(c, "supports", i, "type", o.type);
+    // An edge support acts on an edge (supports.N.on, where it applies, stays "edge").
+    if (target != AttachTarget::Edge || !row("supports", i, "edge").applies_to(c, i)) return false;
+    set_text(c, "supports", i, "edge", name);
+    return true;
+  }
+  const std::size_t i = c.loads.size();
+  c.loads.emplace_back();
+  set_text(c, "loads", i, "type", o.type);
+  if (target == AttachTarget::Edge) {
+    if (!row("loads", i, "edge").applies_to(c, i)) return false;
+    set_text(c, "loads", i, "edge", name);
+    return true;
+  }
+  const schema::Field& area = row("loads", i, "area");
+  if (!area.applies_to(c, i)) return false;
+  set_text(c, "loads", i, "area", std::string(to_string(LoadArea::Region)));
+  if (!row("loads", i, "region").applies_to(c, i)) return false;
+  set_text(c, "loads", i, "region", name);
+  return true;
+}
+
+}  // namespace
+
+std::vector<AttachOption> attach_options(const Case& c, AttachTarget target) {
+  std::vector<AttachOption> out;
+  for (const bool support : {true, false}) {
+    const schema::Field& type = row(support ? "supports" : "loads", 0, "type");
+    for (const schema::Choice& choice : type.choices) {
+      if (support && choice.name == to_string(SupportType::Free)) continue;
+      AttachOption o{support, choice.name, qs(choice.label)};
+      Case trial = c;
+      if (append(trial, o, target, "edge_or_region")) out.push_back(o);
+    }
+  }
+  return out;
+}
+
+NodeRef attach(Case& c, const AttachOption& option, AttachTarget target, const std::string& name) {
+  Case after = c;
+  if (!append(after, option, target, name))
+    throw std::invalid_argument((option.support ? "a support of type " : "a load of type ") +
+                                option.type + " cannot act on " +
+                                (target == AttachTarget::Edge ? "an edge" : "a region"));
+  c = std::move(after);
+  return option.support ? NodeRef{Section::Supports, NodeKind::Support, int(c.supports.size()) - 1}
+                        : NodeRef{Section::Loads, NodeKind::Load, int(c.loads.size()) - 1};
+}
+
 std::vector<Property> properties_for(const Case& c, const NodeRef& n) {
   const auto in = [](int i, std::size_t size) { return i >= 0 && std::size_t(i) < size; };
   switch (n.kind) {

@@ -61,10 +61,18 @@ MainWindow::MainWindow(QWidget* parent)
     if (pick_label_) pick_label_->setText(picks_.empty() ? QString() : pick_label_->toolTip());
   });
   connect(view_, &VtkViewWidget::clicked, this, [this](QPoint p, Qt::KeyboardModifiers m) {
+    if (action("pickFeature")->isChecked()) {  // the menu opens under the mouse
+      const double dpr = view_->devicePixelRatioF();
+      const QPoint local(int(p.x() / dpr), int(view_->height() - 1 - p.y() / dpr));
+      showAttachMenu(p, view_->mapToGlobal(local));
+      return;
+    }
     const bool probe = (m & Qt::ControlModifier) || action("pickProbe")->isChecked();
     pickAt(p, probe);
     action("pickProbe")->setChecked(false);
   });
+  // A right click (no drag): what can be attached to the edge or region under the mouse.
+  connect(view_, &VtkViewWidget::contextClicked, this, &MainWindow::showAttachMenu);
   // Ctrl+Z / Ctrl+Shift+Z go to the document while a property field has focus (the field's
   // own text undo would swallow them otherwise).
   qApp->installEventFilter(this);
@@ -267,6 +275,18 @@ void MainWindow::createActions() {
   pick->setToolTip(
       tr("Click on the model to add a probe there (Ctrl+click does the same); a "
          "plain click pins the value under the mouse"));
+  QAction* attach =
+      addAction("pickFeature", tr("Attach to edge or region"), {}, icon_toggle("showSupports"));
+  attach->setCheckable(true);
+  attach->setToolTip(
+      tr("Click near a named edge, or on a named region, to attach a support or a load to it "
+         "(a right click does the same)"));
+  connect(attach, &QAction::toggled, this, [this](bool on) {
+    if (on) action("pickProbe")->setChecked(false);
+  });
+  connect(pick, &QAction::toggled, this, [this](bool on) {
+    if (on) action("pickFeature")->setChecked(false);
+  });
   connect(addAction("help", tr("&User guide"), QKeySequence::HelpContents), &QAction::triggered,
           this, [this] { showHelp(); });
   connect(addAction("helpFields", tr("&Fields and sign conventions"), {}), &QAction::triggered,
@@ -330,6 +350,7 @@ void MainWindow::createMenus() {
 
   view_menu_->addSeparator();
   view_menu_->addAction(action("pickProbe"));
+  view_menu_->addAction(action("pickFeature"));
   view_menu_->addAction(action("clearPicks"));
 
   QMenu* run = menuBar()->addMenu(tr("&Run"));
@@ -371,6 +392,7 @@ void MainWindow::createMenus() {
        {"showParticles", "showStressPoints", "showSupports", "showProbes", "showOutline"})
     vb->addAction(action(n));
   vb->addAction(action("pickProbe"));
+  vb->addAction(action("pickFeature"));
 }
 
 void MainWindow::createDocks() {

@@ -24,6 +24,7 @@ class QTimer;
 
 namespace shellsph::desktop {
 
+struct AttachOption;
 class CaseTree;
 class PlotWidget;
 class PreviewBuilder;
@@ -92,6 +93,23 @@ class MainWindow : public QMainWindow {
   bool setSectionPlane(const QString& text, QString* error = nullptr);
   QString sectionPlaneText() const { return section_text_; }
   QLabel* pickLabel() const { return pick_label_; }
+  // Edges and regions (main_window_attach.cpp). The named edge passing within a few pixels of
+  // `pixel` (VTK display coordinates), else the named surface region under it (ModelScene::
+  // featureAt), selected: drawn lime with its name in the view, named in the status bar.
+  // Nothing there: Kind::None, the selection cleared.
+  PickedFeature selectFeatureAt(QPoint pixel);
+  PickedFeature selectedFeature() const;
+  // What can be attached to `f` (case_properties: attach_options): "Add support on NAME" and
+  // "Add load on NAME" submenus whose actions are named "attachSupport:TYPE" and
+  // "attachLoad:TYPE"; triggering one attaches it (attachTo). Null for Kind::None.
+  QMenu* attachMenu(const PickedFeature& f, QWidget* parent);
+  // Adds the support or load `o` on `f` as one undoable edit and selects the new item in the
+  // case tree (its properties in the editor). False with a status-bar message while a run is
+  // going or when `f` is not an edge or region of the model shown.
+  bool attachTo(const PickedFeature& f, const AttachOption& o);
+  // The view's context menu (right click, or a click while "Attach to edge or region" is on):
+  // selects what lies at `pixel` and opens attachMenu at `global` (screen coordinates).
+  void showAttachMenu(QPoint pixel, QPoint global);
   // The help window (Help > User guide / Field reference / Supports); nullptr until opened.
   QTextBrowser* helpBrowser() const { return help_; }
   // Opens the manual (docs/user-guide.md, built in), scrolled to the heading `heading` if given.

@@ -62,6 +62,18 @@ struct ModelScene::Impl {
   std::vector<vtkSmartPointer<vtkBillboardTextActor3D>> probe_labels;
   std::vector<vtkSmartPointer<vtkTextActor>> legend;  // preview: support legend (bottom left)
   Tracked picks;                                      // points picked with the mouse
+  // The selected edge (a polyline) or region (its triangles), its name label, the particle the
+  // label is anchored at, and for each triangle the region it belongs to (-1: none).
+  Tracked selection;
+  vtkSmartPointer<vtkBillboardTextActor3D> selection_label;
+  PickedFeature selected;
+  int selection_anchor = -1;
+  // A region is drawn twice, just off both faces of the surface (the copy on the camera's side
+  // shows, the other is hidden): the signed distance of each drawn point along its particle's
+  // normal (0 for an edge).
+  std::vector<double> selection_lift;
+  std::vector<int> triangle_region;
+  std::vector<std::string> region_names;
   std::vector<int> pick_particles, pick_copies;
   std::vector<Vec3> displayed;  // positions drawn (reference + warp * u, or reference)
   std::unique_ptr<scene::Scene> result_scene;  // exists while a result frame is shown
@@ -70,6 +82,11 @@ struct ModelScene::Impl {
   Tracked track(const std::vector<int>& idx, bool line, const double rgb[3], float size_px);
   void move(Tracked& t, const Frame* f, double warp);
   void removePreview();
+  void removeSelection();
+  void moveSelection();  // to the positions drawn now (`displayed`)
+  // The region of the triangle under the pixel: the preview surface's cell, or on a result a
+  // triangle of the particle picked on the modelled part; -1 when none.
+  int regionAt(int x, int y) const;
 };
 
 ModelScene::Impl::Tracked ModelScene::Impl::track(const std::vector<int>& idx, bool line,
@@ -108,7 +125,54 @@ void ModelScene::Impl::move(Tracked& t, const Frame* f, double warp) {
   pts->Modified();
 }
 
+void ModelScene::Impl::removeSelection() {
+  if (selection.actor) renderer->RemoveActor(selection.actor);
+  if (selection_label) renderer->RemoveActor(selection_label);
+  selection = {};
+  selection_label = nullptr;
+  selected = {};
+  selection_anchor = -1;
+  selection_lift.clear();
+}
+
+void ModelScene::Impl::moveSelection() {
+  if (!selection.data) return;
+  vtkPoints* pts = selection.data->GetPoints();
+  for (std::size_t k = 0; k < selection.particle.size(); ++k) {
+    const std::size_t p = std::size_t(selection.particle[k]);
+    const double lift = k < selection_lift.size() ? selection_lift[k] : 0.0;
+    pts->SetPoint(vtkIdType(k), (displayed[p] + lift * model.particles.normal[p]).data());
+  }
+  pts->Modified();
+  if (selection_label && selection_anchor >= 0)
+    selection_label->SetPosition(displayed[std::size_t(selection_anchor)].data());
+}
+
+int ModelScene::Impl::regionAt(int x, int y) const {
+  if (region_names.empty()) return -1;
+  if (!result_scene) {
+    vtkNew<vtkCellPicker> picker;
+    picker->SetTolerance(0.0005);
+    picker->PickFromListOn();
+    picker->AddPickList(surface_actor);
+    if (!picker->Pick(x, y, 0, renderer) || picker->GetActor() != surface_actor.GetPointer())
+      return -1;
+    // The surface's cells are the model's triangles in order (the normals filter keeps them).
+    const vtkIdType cell = picker->GetCellId();
+    return cell >= 0 && std::size_t(cell) < triangle_region.size()
+               ? triangle_region[std::size_t(cell)]
+               : -1;
+  }
+  const scene::PickedValue v = result_scene->pick(x, y);
+  if (!v.hit || v.copy != 0 || v.particle < 0) return -1;
+  for (std::size_t t = 0; t < model.triangles.size(); ++t)
+    for (int corner : model.triangles[t])
+      if (corner == v.particle && triangle_region[t] >= 0) return triangle_region[t];
+  return -1;
+}
+
 void ModelScene::Impl::removePreview() {
+  removeSelection();
   renderer->RemoveActor(surface_actor);
   if (particles.actor) renderer->RemoveActor(particles.actor);
   if (stress_points) renderer->RemoveActor(stress_points);
@@ -197,6 +261,14 @@ void ModelScene::setModel(const ShellModel& model, const Case& c) {
   for (const auto& t : model.triangles) {
     const vtkIdType ids[3] = {t[0], t[1], t[2]};
     tris->InsertNextCell(3, ids);
+  }
+  I.region_names.clear();
+  I.triangle_region.assign(model.triangles.size(), -1);
+  for (const auto& [name, tris] : model.regions) {
+    for (int t : tris)
+      if (t >= 0 && std::size_t(t) < model.triangles.size())
+        I.triangle_region[std::size_t(t)] = int(I.region_names.size());
+    I.region_names.push_back(name);
   }
   I.surface->Initialize();
   I.surface->SetPoints(pts);
@@ -291,6 +363,7 @@ void ModelScene::showPreview(const Overlays& o) {
   for (auto& l : I.legend) l->SetVisibility(o.supports);
   I.displayed = I.model.particles.position;
   I.move(I.picks, nullptr, 0);
+  I.moveSelection();
   for (std::size_t k = 0; k < I.probes.size(); ++k) {
     I.move(I.probes[k], nullptr, 0);
     I.probes[k].actor->SetVisibility(o.probes);
@@ -329,6 +402,7 @@ scene::SceneState ModelScene::showFrame(const Frame& frame, const RunResult& run
   I.displayed = I.model.particles.position;
   for (std::size_t i = 0; i < I.displayed.size() && i < frame.displacement.size(); ++i)
     I.displayed[i] = I.displayed[i] + state.warp_factor * frame.displacement[i];
+  I.moveSelection();
   I.stress_points->SetVisibility(o.stress_points);
   return state;
 }
@@ -384,6 +458,159 @@ scene::PickedValue ModelScene::pick(int x, int y) const {
   v.position = I.displayed[std::size_t(best)];
   v.reference = I.model.particles.position[std::size_t(best)];
   return v;
+}
+
+namespace {
+
+// Distance from (px, py) to the screen segment a-b [px].
+double segment_distance(double px, double py, const std::array<double, 2>& a,
+                        const std::array<double, 2>& b) {
+  const double dx = b[0] - a[0], dy = b[1] - a[1], len2 = dx * dx + dy * dy;
+  double s = len2 > 0 ? ((px - a[0]) * dx + (py - a[1]) * dy) / len2 : 0.0;
+  s = std::clamp(s, 0.0, 1.0);
+  return std::hypot(px - (a[0] + s * dx), py - (a[1] + s * dy));
+}
+
+}  // namespace
+
+PickedFeature ModelScene::featureAt(int x, int y, double tolerance_px) const {
+  auto& I = *impl_;
+  if (!I.has_model || I.displayed.empty()) return {};
+  // Each edge particle once through the camera to display coordinates.
+  std::map<int, std::array<double, 2>> screen;
+  const auto project = [&](int p) {
+    auto it = screen.find(p);
+    if (it != screen.end()) return it->second;
+    const Vec3& w = I.displayed[std::size_t(p)];
+    I.renderer->SetWorldPoint(w[0], w[1], w[2], 1.0);
+    I.renderer->WorldToDisplay();
+    double d[3];
+    I.renderer->GetDisplayPoint(d);
+    return screen[p] = {d[0], d[1]};
+  };
+  PickedFeature best;
+  best.distance_px = 1e300;
+  for (const auto& [name, idx] : I.model.edges) {
+    if (idx.empty()) continue;
+    for (std::size_t k = 0; k < idx.size(); ++k) {
+      if (idx[k] < 0 || std::size_t(idx[k]) >= I.displayed.size()) continue;
+      const auto a = project(idx[k]);
+      const auto b = k + 1 < idx.size() ? project(idx[k + 1]) : a;
+      if (const double d = segment_distance(x, y, a, b); d < best.distance_px) {
+        best.kind = PickedFeature::Kind::Edge;
+        best.name = name;
+        best.distance_px = d;
+      }
+    }
+  }
+  if (best.kind == PickedFeature::Kind::Edge && best.distance_px <= tolerance_px) return best;
+  if (const int r = I.regionAt(x, y); r >= 0) {
+    PickedFeature f;
+    f.kind = PickedFeature::Kind::Region;
+    f.name = I.region_names[std::size_t(r)];
+    return f;
+  }
+  return {};
+}
+
+void ModelScene::setSelection(const PickedFeature& f) {
+  auto& I = *impl_;
+  I.removeSelection();
+  if (!I.has_model || f.kind == PickedFeature::Kind::None) return;
+  std::vector<int> particles;  // drawn points (model particles)
+  vtkNew<vtkCellArray> cells;
+  if (f.kind == PickedFeature::Kind::Edge) {
+    const auto it = I.model.edges.find(f.name);
+    if (it == I.model.edges.end() || it->second.empty()) return;
+    particles = it->second;
+    cells->InsertNextCell(vtkIdType(particles.size()));
+    for (std::size_t k = 0; k < particles.size(); ++k) cells->InsertCellPoint(vtkIdType(k));
+    I.selection_anchor = particles[particles.size() / 2];
+  } else {
+    const auto it = I.model.regions.find(f.name);
+    if (it == I.model.regions.end() || it->second.empty()) return;
+    std::map<int, vtkIdType> local;  // model particle -> point of the drawn triangles
+    Vec3 centre{0, 0, 0};
+    for (int t : it->second) {
+      vtkIdType ids[3];
+      for (int k = 0; k < 3; ++k) {
+        const int p = I.model.triangles[std::size_t(t)][std::size_t(k)];
+        auto [at, added] = local.emplace(p, vtkIdType(particles.size()));
+        if (added) particles.push_back(p), centre = centre + I.displayed[std::size_t(p)];
+        ids[k] = at->second;
+      }
+      cells->InsertNextCell(3, ids);
+    }
+    // The second copy, off the other face: points n .. 2n - 1.
+    const std::size_t n = particles.size(), triangles = it->second.size();
+    const double lift = 2e-3 * I.size;
+    I.selection_lift.assign(n, lift);
+    I.selection_lift.resize(2 * n, -lift);
+    for (std::size_t k = 0; k < n; ++k) particles.push_back(particles[k]);
+    for (std::size_t t = 0; t < triangles; ++t) {
+      vtkIdType npts = 0;
+      const vtkIdType* ids = nullptr;
+      cells->GetCellAtId(vtkIdType(t), npts, ids);
+      const vtkIdType copy[3] = {ids[0] + vtkIdType(n), ids[1] + vtkIdType(n),
+                                 ids[2] + vtkIdType(n)};
+      cells->InsertNextCell(3, copy);
+    }
+    // The label at the region's particle nearest to the mean of its particles.
+    centre = (1.0 / double(n)) * centre;
+    double dmin = 1e300;
+    for (int p : particles)
+      if (const double d = norm(I.displayed[std::size_t(p)] - centre); d < dmin)
+        dmin = d, I.selection_anchor = p;
+  }
+  Impl::Tracked& t = I.selection;
+  t.data = vtkSmartPointer<vtkPolyData>::New();
+  vtkNew<vtkPoints> pts;
+  pts->SetNumberOfPoints(vtkIdType(particles.size()));
+  t.data->SetPoints(pts);
+  if (f.kind == PickedFeature::Kind::Edge)
+    t.data->SetLines(cells);
+  else
+    t.data->SetPolys(cells);
+  t.particle = particles;
+  vtkNew<vtkPolyDataMapper> mapper;
+  mapper->SetInputData(t.data);
+  mapper->ScalarVisibilityOff();
+  t.actor = vtkSmartPointer<vtkActor>::New();
+  t.actor->SetMapper(mapper);
+  vtkProperty* prop = t.actor->GetProperty();
+  prop->SetColor(scene::kSelectionRgb[0], scene::kSelectionRgb[1], scene::kSelectionRgb[2]);
+  prop->SetLineWidth(7.0f);
+  prop->RenderLinesAsTubesOn();
+  if (f.kind == PickedFeature::Kind::Region) prop->SetOpacity(0.6);
+  I.renderer->AddActor(t.actor);
+  auto label = vtkSmartPointer<vtkBillboardTextActor3D>::New();
+  label->SetInput(f.name.c_str());
+  label->SetDisplayOffset(12, 12);
+  vtkTextProperty* tp = label->GetTextProperty();
+  tp->SetFontFamily(VTK_FONT_FILE);
+  tp->SetFontFile(SHELLSPH_FONT_FILE);
+  tp->SetFontSize(18);
+  tp->BoldOn();
+  tp->SetColor(0.05, 0.2, 0.0);
+  tp->SetBackgroundColor(scene::kSelectionRgb[0], scene::kSelectionRgb[1], scene::kSelectionRgb[2]);
+  tp->SetBackgroundOpacity(0.9);
+  I.renderer->AddActor(label);
+  I.selection_label = label;
+  I.selected = f;
+  I.moveSelection();
+}
+
+PickedFeature ModelScene::selection() const {
+  return impl_->selected;
+}
+
+std::string ModelScene::selectionLabel() const {
+  return impl_->selection_label ? std::string(impl_->selection_label->GetInput()) : std::string();
+}
+
+Vec3 ModelScene::selectionAnchor() const {
+  const auto& I = *impl_;
+  return I.selection_anchor >= 0 ? I.displayed[std::size_t(I.selection_anchor)] : Vec3{0, 0, 0};
 }
 
 int ModelScene::pickParticle(int x, int y) const {

@@ -6,6 +6,7 @@
 // follow the deformation shown. VTK only; GUI thread only.
 #include <array>
 #include <memory>
+#include <string>
 
 #include "core/model/case.hpp"
 #include "core/model/shell_model.hpp"
@@ -19,6 +20,15 @@ namespace shellsph::desktop {
 struct Overlays {
   bool surface = true, particles = true, stress_points = false, supports = true, probes = true,
        undeformed_outline = true;
+};
+
+// A named edge or surface region of the model under the mouse (ModelScene::featureAt).
+struct PickedFeature {
+  enum class Kind { None, Edge, Region };
+  Kind kind = Kind::None;
+  std::string name;
+  double distance_px = 0;  // Edge: distance of the pixel from the edge as drawn [device px]
+  bool operator==(const PickedFeature& o) const { return kind == o.kind && name == o.name; }
 };
 
 class ModelScene {
@@ -46,6 +56,20 @@ class ModelScene {
   // copy's sign); on the preview: the particle nearest to the surface point hit (copy 0, no
   // value). hit = false when the ray misses the model. Uses what was last shown.
   scene::PickedValue pick(int x, int y) const;
+  // The named edge drawn nearest to display pixel (x, y) (VTK coordinates) when it passes within
+  // `tolerance_px` device pixels of it on the screen (each edge a polyline through its
+  // particles as drawn, the modelled part only); else the named surface region under the pixel
+  // (imported meshes with physical surface groups); else Kind::None. An edge hidden behind the
+  // surface is found too (edges are thin: the nearest on the screen wins).
+  PickedFeature featureAt(int x, int y, double tolerance_px = 8.0) const;
+  // Draws `f` selected: the edge as a thick lime line, the region's triangles tinted lime, with
+  // the name beside it; Kind::None (or a name the model lacks) removes the selection. Cleared
+  // when the model is replaced.
+  void setSelection(const PickedFeature& f);
+  PickedFeature selection() const;
+  // The name label of the selection (empty when none), and where it is anchored [m].
+  std::string selectionLabel() const;
+  Vec3 selectionAnchor() const;
   // The model particle under (x, y), -1 when nothing is hit (pick(x, y).particle).
   int pickParticle(int x, int y) const;
   // Where the particle is drawn now (reference + warp * displacement, or reference) [m].

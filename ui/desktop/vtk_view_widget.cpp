@@ -273,6 +273,9 @@ void VtkViewWidget::mousePressEvent(QMouseEvent* e) {
       forwardMouse(e, vtkCommand::MiddleButtonPressEvent);
       break;
     case Qt::RightButton:
+      right_press_pos_ = e->position().toPoint();
+      right_down_ = true;
+      right_dragged_ = false;
       forwardMouse(e, vtkCommand::RightButtonPressEvent);
       break;
     default:
@@ -292,6 +295,9 @@ void VtkViewWidget::mouseReleaseEvent(QMouseEvent* e) {
       break;
     case Qt::RightButton:
       forwardMouse(e, vtkCommand::RightButtonReleaseEvent);
+      if (right_down_ && !right_dragged_)
+        emit contextClicked(displayPixel(e->position()), e->globalPosition().toPoint());
+      right_down_ = false;
       break;
     default:
       break;
@@ -300,6 +306,8 @@ void VtkViewWidget::mouseReleaseEvent(QMouseEvent* e) {
 
 void VtkViewWidget::mouseMoveEvent(QMouseEvent* e) {
   if (left_down_ && (e->position().toPoint() - press_pos_).manhattanLength() > 3) dragged_ = true;
+  if (right_down_ && (e->position().toPoint() - right_press_pos_).manhattanLength() > 3)
+    right_dragged_ = true;
   if (e->buttons() == Qt::NoButton) emit hovered(displayPixel(e->position()));
   forwardMouse(e, vtkCommand::MouseMoveEvent);
 }

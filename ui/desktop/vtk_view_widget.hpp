@@ -60,6 +60,9 @@ class VtkViewWidget : public QOpenGLWidget {
   void leftView();
   // A left click without a drag (a drag rotates the camera), at `pixel` as above.
   void clicked(QPoint pixel, Qt::KeyboardModifiers modifiers);
+  // A right click without a drag (a right drag zooms), at `pixel` as above; `global` is the
+  // screen position (where a context menu opens).
+  void contextClicked(QPoint pixel, QPoint global);
 
  protected:
   void initializeGL() override;
@@ -81,6 +84,8 @@ class VtkViewWidget : public QOpenGLWidget {
   long render_count_ = 0;
   QPoint press_pos_;
   bool left_down_ = false, dragged_ = false;
+  QPoint right_press_pos_;
+  bool right_down_ = false, right_dragged_ = false;
   QPoint displayPixel(const QPointF& p) const;
   std::optional<std::array<double, 6>> fit_bounds_;
   Projection projection_ = Projection::Auto;

@@ -1,0 +1,277 @@
+// Attaching supports and loads to what is picked in the 3D view (issue 14), under Xvfb: a click
+// near a known edge of a shipped case (its screen position computed from the case's geometry,
+// not from the model's edge lists) selects that edge, draws it highlighted with its name, and
+// its menu adds a support and a load that appear in the case tree and the property editor; undo
+// takes them away again. On the imported-mesh case the same for the Gmsh physical surface: a
+// pressure on the region. Screenshots of the selection and the menus go to the screenshot
+// folder (gui_attach_edge.png, gui_attach_region.png) to be looked at.
+#include <QAction>
+#include <QApplication>
+#include <QDir>
+#include <QMenu>
+#include <QPainter>
+#include <QStandardPaths>
+#include <QTest>
+#include <QTimer>
+#include <QUndoStack>
+#include <cmath>
+#include <vtkRenderer.h>
+
+#include "core/io/case_json.hpp"
+#include "tests/gui/gui_test_support.hpp"
+#include "ui/desktop/case_properties.hpp"
+#include "ui/desktop/case_tree.hpp"
+#include "ui/desktop/main_window.hpp"
+#include "ui/desktop/property_editor.hpp"
+#include "ui/desktop/surface_format.hpp"
+#include "ui/desktop/vtk_view_widget.hpp"
+
+using namespace shellsph;
+using namespace shellsph::desktop;
+using shellsph::test::out_dir;
+using shellsph::test::wait_until;
+
+namespace {
+
+const QString kPlate = QString(SHELLSPH_SOURCE_DIR) + "/cases/clamped_plate.json";
+const QString kRoofMesh = QString(SHELLSPH_SOURCE_DIR) + "/cases/scordelis_lo_roof_mesh.json";
+
+// The display pixel (VTK coordinates, origin bottom left) where the camera draws world point x.
+QPointF to_display(MainWindow& w, const Vec3& x) {
+  vtkRenderer* ren = w.view()->renderer();
+  ren->SetWorldPoint(x[0], x[1], x[2], 1.0);
+  ren->WorldToDisplay();
+  double d[3];
+  ren->GetDisplayPoint(d);
+  return {d[0], d[1]};
+}
+
+// A pixel `offset` device pixels beside the screen image of the segment a-b, at its middle (a
+// click near an edge, not on it).
+QPoint beside(MainWindow& w, const Vec3& a, const Vec3& b, double offset) {
+  const QPointF pa = to_display(w, a), pb = to_display(w, b), mid = 0.5 * (pa + pb);
+  const QPointF d = pb - pa;
+  const double len = std::hypot(d.x(), d.y());
+  const QPointF n(-d.y() / len, d.x() / len);
+  return (mid + offset * n).toPoint();
+}
+
+// Widget coordinates (logical pixels, origin top left) of a display pixel of the view.
+QPoint widget_pos(MainWindow& w, QPoint display) {
+  const double dpr = w.view()->devicePixelRatioF();
+  return {int(display.x() / dpr), int(w.view()->height() - 1 - display.y() / dpr)};
+}
+
+// The colour the view shows at a display pixel.
+QColor colour_at(MainWindow& w, QPoint display) {
+  const QImage img = w.view()->snapshot();
+  return img.pixelColor(display.x(), img.height() - 1 - display.y());
+}
+
+// Lime (the selection colour, shaded by the light): green well above red and blue.
+bool limeish(const QColor& c) {
+  return c.green() > 120 && c.green() > c.red() + 25 && c.green() > 2 * c.blue();
+}
+
+QAction* find_action(QMenu* menu, const QString& name) {
+  return menu ? menu->findChild<QAction*>(name) : nullptr;
+}
+
+// The window with its open popup menus painted where they are on the screen.
+QImage window_with_menus(MainWindow& w, const std::vector<QMenu*>& menus) {
+  QImage img = w.grab().toImage();
+  QPainter p(&img);
+  for (QMenu* m : menus)
+    if (m && m->isVisible()) p.drawPixmap(w.mapFromGlobal(m->pos()), m->grab());
+  return img;
+}
+
+bool rendered_after(MainWindow& w, long count) {
+  return wait_until([&] { return w.view()->renderCount() > count; }, 10000);
+}
+
+}  // namespace
+
+class TestGuiAttach : public QObject {
+  Q_OBJECT
+ private slots:
+  void initTestCase() { QStandardPaths::setTestModeEnabled(true); }
+
+  // The lists come from the case schema: an edge takes the support conditions (not `free`) and
+  // the edge loads; a region takes the pressure only.
+  void optionsFromTheSchema() {
+    const Case c = read_case(kPlate.toStdString());
+    QStringList edge, region;
+    for (const auto& o : attach_options(c, AttachTarget::Edge))
+      edge << QString(o.support ? "s:" : "l:") + QString::fromStdString(o.type);
+    for (const auto& o : attach_options(c, AttachTarget::Region))
+      region << QString(o.support ? "s:" : "l:") + QString::fromStdString(o.type);
+    QStringList expected_edge;
+    for (const auto& r : NameTable<SupportType>::rows)
+      if (r.value != SupportType::Free) expected_edge << QString("s:") + r.name;
+    expected_edge << "l:line_load"
+                  << "l:edge_moment";
+    QCOMPARE(edge, expected_edge);
+    QCOMPARE(region, QStringList{"l:pressure"});
+    // An option that does not fit its target is refused, the case unchanged.
+    Case d = c;
+    QVERIFY_THROWS_EXCEPTION(std::invalid_argument,
+                             attach(d, {false, "gravity", "Gravity"}, AttachTarget::Edge, "x_max"));
+    QCOMPARE(d.loads.size(), c.loads.size());
+  }
+
+  // The shipped clamped plate (quarter: x, y in [0, 0.5]) in the default iso view.
+  void edgeOfTheShippedPlate() {
+    MainWindow w;
+    QVERIFY(test::show_case_file(w, kPlate, 0, {1500, 950}));
+    QVERIFY(QTest::qWaitForWindowExposed(&w));
+    const long renders = w.view()->renderCount();
+    w.action("view_iso")->trigger();
+    QVERIFY(rendered_after(w, renders));
+    const Case before = w.document()->currentCase();
+    const double lx = before.geometry.size_x / 2, ly = before.geometry.size_y / 2;
+    // 5 pixels beside the middle of the edge x = lx (the tolerance is 8).
+    const QPoint near_x_max = beside(w, {lx, 0, 0}, {lx, ly, 0}, 5.0);
+    const QPointF on_x_max = to_display(w, {lx, ly / 2, 0});
+    const QColor unselected = colour_at(w, on_x_max.toPoint());
+    QVERIFY2(!limeish(unselected), qPrintable(unselected.name()));
+    // Nothing at the plate's centre: no edge within 8 pixels, and a plate has no regions.
+    QCOMPARE(int(w.selectFeatureAt(to_display(w, {lx / 2, ly / 2, 0}).toPoint()).kind),
+             int(PickedFeature::Kind::None));
+
+    // A right click there opens the menu of the edge x_max.
+    QTest::mouseClick(w.view(), Qt::RightButton, {}, widget_pos(w, near_x_max));
+    QVERIFY(
+        wait_until([&] { return qobject_cast<QMenu*>(QApplication::activePopupWidget()); }, 5000));
+    auto* menu = qobject_cast<QMenu*>(QApplication::activePopupWidget());
+    QCOMPARE(menu->objectName(), QString("attachMenu"));
+    QCOMPARE(w.selectedFeature().kind, PickedFeature::Kind::Edge);
+    QCOMPARE(QString::fromStdString(w.selectedFeature().name), QString("x_max"));
+    auto* supports = menu->findChild<QMenu*>("attachSupportMenu");
+    auto* loads = menu->findChild<QMenu*>("attachLoadMenu");
+    QVERIFY(supports && loads);
+    QCOMPARE(supports->title(), QString("Add support on x_max"));
+    QCOMPARE(loads->title(), QString("Add load on x_max"));
+    QVERIFY(find_action(menu, "attachLoad:line_load"));
+    QVERIFY(!find_action(menu, "attachLoad:pressure"));  // not a load on an edge
+    QVERIFY(!find_action(menu, "attachSupport:free"));
+    // The highlight: lime on the edge, its name beside it.
+    QVERIFY(wait_until([&] { return limeish(colour_at(w, on_x_max.toPoint())); }, 5000));
+    // Open the support submenu (keyboard), for the screenshot.
+    menu->setActiveAction(supports->menuAction());
+    QTest::keyClick(menu, Qt::Key_Right);
+    QVERIFY(wait_until([&] { return supports->isVisible(); }, 3000));
+    QVERIFY(window_with_menus(w, {menu, supports})
+                .save(QDir(out_dir()).filePath("gui_attach_edge.png")));
+
+    // Attach a simply supported condition through the menu.
+    QAction* simply = find_action(menu, "attachSupport:simply_supported");
+    QVERIFY(simply);
+    simply->trigger();
+    menu->close();
+    const Case& after_support = w.document()->currentCase();
+    QCOMPARE(after_support.supports.size(), before.supports.size() + 1);
+    QCOMPARE(after_support.supports.back().edge, std::string("x_max"));
+    QCOMPARE(after_support.supports.back().type, SupportType::SimplySupported);
+    QCOMPARE(after_support.supports.back().on, SupportTarget::Edge);
+    // In the case tree and the property editor, as an item added by hand.
+    const NodeRef support_node{Section::Supports, NodeKind::Support,
+                               int(after_support.supports.size()) - 1};
+    QVERIFY(w.caseTree()->currentNode() == support_node);
+    QVERIFY(w.propertyEditor()->node() == support_node);
+    QVERIFY(
+        w.propertyEditor()->editorFor("supports." + std::to_string(support_node.index) + ".edge"));
+
+    // A line load on the same edge, through the menu of a second pick.
+    QVERIFY(test::wait_for_preview(w));
+    const PickedFeature again = w.selectFeatureAt(near_x_max);
+    QCOMPARE(QString::fromStdString(again.name), QString("x_max"));
+    std::unique_ptr<QMenu> menu2(w.attachMenu(again, nullptr));
+    QAction* line_load = find_action(menu2.get(), "attachLoad:line_load");
+    QVERIFY(line_load);
+    line_load->trigger();
+    const Case& after_load = w.document()->currentCase();
+    QCOMPARE(after_load.supports.size(), before.supports.size() + 1);
+    QCOMPARE(after_load.loads.size(), before.loads.size() + 1);
+    QCOMPARE(after_load.loads.back().type, LoadType::LineLoad);
+    QCOMPARE(after_load.loads.back().edge, std::string("x_max"));
+    QVERIFY(w.propertyEditor()->node() ==
+            (NodeRef{Section::Loads, NodeKind::Load, int(after_load.loads.size()) - 1}));
+    QCOMPARE(w.action("undo")->text(), QString("&Undo Add load: Line load along an edge on x_max"));
+
+    // Undo takes both away: the case is the file's again.
+    w.action("undo")->trigger();
+    w.action("undo")->trigger();
+    QCOMPARE(w.document()->currentCase().loads.size(), before.loads.size());
+    QCOMPARE(w.document()->currentCase().supports.size(), before.supports.size());
+    QCOMPARE(case_to_json(w.document()->currentCase()), case_to_json(before));
+  }
+
+  // The imported Scordelis-Lo roof (a Gmsh .geo: physical curves diaphragm, midspan, free_edge,
+  // crown and the physical surface roof; cylinder R = 7.62 about x, x in [0, 7.62], phi from
+  // the crown to 40 degrees), meshed at 0.3 m.
+  void edgeAndRegionOfTheImportedRoof() {
+    MainWindow w;
+    QVERIFY(test::show_case_file(w, kRoofMesh, 0.3, {1500, 950}, 60000));
+    QVERIFY(QTest::qWaitForWindowExposed(&w));
+    QVERIFY(!w.model()->regions.empty());
+    const long renders = w.view()->renderCount();
+    w.action("view_iso")->trigger();
+    QVERIFY(rendered_after(w, renders));
+    const Case before = w.document()->currentCase();
+    const double R = 7.62, L = 7.62, rad = M_PI / 180;
+    const auto on_roof = [&](double x, double phi_deg) {
+      return Vec3{x, R * std::sin(phi_deg * rad), R * std::cos(phi_deg * rad)};
+    };
+    // The free edge (phi = 40 degrees), clicked 4 pixels beside its middle.
+    const PickedFeature edge = w.selectFeatureAt(beside(w, on_roof(0, 40), on_roof(L, 40), 4.0));
+    QCOMPARE(edge.kind, PickedFeature::Kind::Edge);
+    QCOMPARE(QString::fromStdString(edge.name), QString("free_edge"));
+    // The middle of the roof: the region (particles hidden: the colour there is the surface's).
+    w.action("showParticles")->setChecked(false);
+    const QPoint middle = to_display(w, on_roof(L / 2, 20)).toPoint();
+    const QColor grey = colour_at(w, middle);
+    QVERIFY2(!limeish(grey), qPrintable(grey.name()));
+    QTest::mouseClick(w.view(), Qt::RightButton, {}, widget_pos(w, middle));
+    QVERIFY(
+        wait_until([&] { return qobject_cast<QMenu*>(QApplication::activePopupWidget()); }, 5000));
+    auto* menu = qobject_cast<QMenu*>(QApplication::activePopupWidget());
+    QCOMPARE(w.selectedFeature().kind, PickedFeature::Kind::Region);
+    QCOMPARE(QString::fromStdString(w.selectedFeature().name), QString("roof"));
+    QVERIFY(!menu->findChild<QMenu*>("attachSupportMenu"));  // no support on a region
+    auto* loads = menu->findChild<QMenu*>("attachLoadMenu");
+    QVERIFY(loads);
+    QCOMPARE(loads->title(), QString("Add load on roof"));
+    menu->setActiveAction(loads->menuAction());
+    QTest::keyClick(menu, Qt::Key_Right);
+    QVERIFY(wait_until([&] { return loads->isVisible(); }, 3000));
+    QVERIFY(window_with_menus(w, {menu, loads})
+                .save(QDir(out_dir()).filePath("gui_attach_region.png")));
+    w.view()->snapshot().save(QDir(out_dir()).filePath("gui_attach_region_view.png"));
+    const QColor tinted = colour_at(w, middle);
+    QVERIFY2(limeish(tinted), qPrintable(grey.name() + " -> " + tinted.name()));
+    QAction* pressure = find_action(menu, "attachLoad:pressure");
+    QVERIFY(pressure);
+    pressure->trigger();
+    menu->close();
+    const Case& after = w.document()->currentCase();
+    QCOMPARE(after.loads.size(), before.loads.size() + 1);
+    QCOMPARE(after.loads.back().type, LoadType::Pressure);
+    QCOMPARE(after.loads.back().area, LoadArea::Region);
+    QCOMPARE(after.loads.back().region, std::string("roof"));
+    QVERIFY(w.propertyEditor()->node() ==
+            (NodeRef{Section::Loads, NodeKind::Load, int(after.loads.size()) - 1}));
+    w.action("undo")->trigger();
+    QCOMPARE(case_to_json(w.document()->currentCase()), case_to_json(before));
+  }
+};
+
+int main(int argc, char** argv) {
+  set_default_surface_format();
+  QApplication app(argc, argv);
+  QApplication::setStyle("Fusion");
+  TestGuiAttach t;
+  return QTest::qExec(&t, argc, argv);
+}
+
+#include "test_gui_attach.moc"
