@@ -4,7 +4,8 @@
 // its menu adds a support and a load that appear in the case tree and the property editor; undo
 // takes them away again. On the imported-mesh case the same for the Gmsh physical surface: a
 // pressure on the region. Screenshots of the selection and the menus go to the screenshot
-// folder (gui_attach_edge.png, gui_attach_region.png) to be looked at.
+// folder (gui_attach_edge.png, gui_attach_region.png, gui_attach_region_view.png) to be looked
+// at; View > Edge and region names writes the file's names (gui_attach_names.png).
 #include <QAction>
 #include <QApplication>
 #include <QDir>
@@ -263,6 +264,18 @@ class TestGuiAttach : public QObject {
             (NodeRef{Section::Loads, NodeKind::Load, int(after.loads.size()) - 1}));
     w.action("undo")->trigger();
     QCOMPARE(case_to_json(w.document()->currentCase()), case_to_json(before));
+
+    // View > Edge and region names: the .geo file's physical curves, then its surface.
+    QVERIFY(test::wait_for_preview(w));
+    QVERIFY(!w.namesShown());
+    w.action("showNames")->setChecked(true);
+    QVERIFY(w.namesShown());
+    const std::vector<std::string> names = w.nameLabels();
+    QCOMPARE(names,
+             (std::vector<std::string>{"crown", "diaphragm", "free_edge", "midspan", "roof"}));
+    QVERIFY(w.view()->snapshot().save(QDir(out_dir()).filePath("gui_attach_names.png")));
+    w.action("showNames")->setChecked(false);
+    QVERIFY(!w.namesShown());
   }
 };
 

@@ -224,7 +224,8 @@ void MainWindow::createActions() {
                             {"showStressPoints", "Stress points", &Overlays::stress_points},
                             {"showSupports", "Supports", &Overlays::supports},
                             {"showProbes", "Probes", &Overlays::probes},
-                            {"showOutline", "Undeformed outline", &Overlays::undeformed_outline}};
+                            {"showOutline", "Undeformed outline", &Overlays::undeformed_outline},
+                            {"showNames", "Edge and region names", &Overlays::names}};
   for (const auto& t : toggles) {
     QAction* a = addAction(t.name, tr(t.text), {}, icon_toggle(t.name));
     a->setCheckable(true);
@@ -342,8 +343,8 @@ void MainWindow::createMenus() {
   for (const char* n : {"projAuto", "projParallel", "projPerspective"}) proj->addAction(action(n));
   createDisplayMenu(view_menu_);
   view_menu_->addSeparator();
-  for (const char* n :
-       {"showParticles", "showStressPoints", "showSupports", "showProbes", "showOutline"})
+  for (const char* n : {"showParticles", "showStressPoints", "showSupports", "showProbes",
+                        "showOutline", "showNames"})
     view_menu_->addAction(action(n));
   view_menu_->addSeparator();
   for (QDockWidget* d : findChildren<QDockWidget*>()) view_menu_->addAction(d->toggleViewAction());

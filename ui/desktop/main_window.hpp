@@ -99,6 +99,10 @@ class MainWindow : public QMainWindow {
   // Nothing there: Kind::None, the selection cleared.
   PickedFeature selectFeatureAt(QPoint pixel);
   PickedFeature selectedFeature() const;
+  // The names View > Edge and region names writes in the preview (ModelScene::nameLabels), and
+  // whether they show.
+  std::vector<std::string> nameLabels() const { return scene_->nameLabels(); }
+  bool namesShown() const { return scene_->namesShown(); }
   // What can be attached to `f` (case_properties: attach_options): "Add support on NAME" and
   // "Add load on NAME" submenus whose actions are named "attachSupport:TYPE" and
   // "attachLoad:TYPE"; triggering one attaches it (attachTo). Null for Kind::None.

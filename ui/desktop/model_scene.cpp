@@ -38,6 +38,22 @@ vtkSmartPointer<vtkActor> point_actor(vtkPolyData* pd, double r, double g, doubl
   return actor;
 }
 
+// A name written beside a point of the model (probes, edge and region names).
+vtkSmartPointer<vtkBillboardTextActor3D> name_label(const std::string& text, int size,
+                                                    double background_opacity) {
+  auto label = vtkSmartPointer<vtkBillboardTextActor3D>::New();
+  label->SetInput(text.c_str());
+  label->SetDisplayOffset(10, 10);
+  vtkTextProperty* tp = label->GetTextProperty();
+  tp->SetFontFamily(VTK_FONT_FILE);
+  tp->SetFontFile(SHELLSPH_FONT_FILE);
+  tp->SetFontSize(size);
+  tp->SetColor(0.1, 0.1, 0.1);
+  tp->SetBackgroundColor(1.0, 1.0, 1.0);
+  tp->SetBackgroundOpacity(background_opacity);
+  return label;
+}
+
 }  // namespace
 
 struct ModelScene::Impl {
@@ -72,6 +88,9 @@ struct ModelScene::Impl {
   // shows, the other is hidden): the signed distance of each drawn point along its particle's
   // normal (0 for an edge).
   std::vector<double> selection_lift;
+  // Overlays::names: a label per edge and region, at a particle of it.
+  std::vector<vtkSmartPointer<vtkBillboardTextActor3D>> names;
+  std::vector<int> name_anchor;
   std::vector<int> triangle_region;
   std::vector<std::string> region_names;
   std::vector<int> pick_particles, pick_copies;
@@ -180,6 +199,9 @@ void ModelScene::Impl::removePreview() {
   for (auto& p : probes) renderer->RemoveActor(p.actor);
   for (auto& l : probe_labels) renderer->RemoveActor(l);
   for (auto& l : legend) renderer->RemoveActor(l);
+  for (auto& l : names) renderer->RemoveActor(l);
+  names.clear();
+  name_anchor.clear();
   if (picks.actor) renderer->RemoveActor(picks.actor);
   picks = {};
   legend.clear();
@@ -334,18 +356,34 @@ void ModelScene::setModel(const ShellModel& model, const Case& c) {
     for (std::size_t i = 0; i < X.size(); ++i)
       if (const double d = norm(X[i] - p.location); d < dmin) dmin = d, best = int(i);
     I.probes.push_back(I.track({best}, false, scene::kProbeRgb, 14.0f));
-    auto label = vtkSmartPointer<vtkBillboardTextActor3D>::New();
-    label->SetInput(p.name.c_str());
-    label->SetDisplayOffset(10, 10);
-    vtkTextProperty* tp = label->GetTextProperty();
-    tp->SetFontFamily(VTK_FONT_FILE);
-    tp->SetFontFile(SHELLSPH_FONT_FILE);
-    tp->SetFontSize(16);
-    tp->SetColor(0.1, 0.1, 0.1);
-    tp->SetBackgroundColor(1.0, 1.0, 1.0);
-    tp->SetBackgroundOpacity(0.8);
+    auto label = name_label(p.name, 16, 0.8);
     I.renderer->AddActor(label);
     I.probe_labels.push_back(label);
+  }
+  // Names of the edges (at their middle particle) and regions (at the particle of the region
+  // nearest to the mean of its triangles' corners), hidden until Overlays::names.
+  const auto add_name = [&](const std::string& name, int anchor) {
+    auto label = name_label(name, 13, 0.65);
+    const Vec3& at = X[std::size_t(anchor)];
+    label->SetPosition(at[0], at[1], at[2]);
+    label->SetVisibility(false);
+    I.renderer->AddActor(label);
+    I.names.push_back(label);
+    I.name_anchor.push_back(anchor);
+  };
+  for (const auto& [name, list] : model.edges)
+    if (!list.empty()) add_name(name, list[list.size() / 2]);
+  for (const auto& [name, tris] : model.regions) {
+    if (tris.empty()) continue;
+    Vec3 centre{0, 0, 0};
+    for (int t : tris)
+      for (int p : model.triangles[std::size_t(t)]) centre = centre + X[std::size_t(p)];
+    centre = (1.0 / (3.0 * double(tris.size()))) * centre;
+    int best = model.triangles[std::size_t(tris[0])][0];
+    for (int t : tris)
+      for (int p : model.triangles[std::size_t(t)])
+        if (norm(X[std::size_t(p)] - centre) < norm(X[std::size_t(best)] - centre)) best = p;
+    add_name(name, best);
   }
 }
 
@@ -369,6 +407,10 @@ void ModelScene::showPreview(const Overlays& o) {
     I.probes[k].actor->SetVisibility(o.probes);
     I.probe_labels[k]->SetPosition(I.probes[k].data->GetPoint(0));
     I.probe_labels[k]->SetVisibility(o.probes);
+  }
+  for (std::size_t k = 0; k < I.names.size(); ++k) {
+    I.names[k]->SetPosition(I.displayed[std::size_t(I.name_anchor[k])].data());
+    I.names[k]->SetVisibility(o.names);
   }
 }
 
@@ -397,6 +439,7 @@ scene::SceneState ModelScene::showFrame(const Frame& frame, const RunResult& run
   for (auto& p : I.probes) p.actor->SetVisibility(false);
   for (auto& l : I.probe_labels) l->SetVisibility(false);
   for (auto& l : I.legend) l->SetVisibility(false);  // the result scene has its own legend
+  for (auto& l : I.names) l->SetVisibility(false);   // names: on the preview
   I.particles.actor->SetVisibility(false);
   I.move(I.picks, &frame, state.warp_factor);
   I.displayed = I.model.particles.position;
@@ -598,6 +641,17 @@ void ModelScene::setSelection(const PickedFeature& f) {
   I.selection_label = label;
   I.selected = f;
   I.moveSelection();
+}
+
+std::vector<std::string> ModelScene::nameLabels() const {
+  std::vector<std::string> out;
+  for (const auto& l : impl_->names) out.push_back(l->GetInput());
+  return out;
+}
+
+bool ModelScene::namesShown() const {
+  const auto& n = impl_->names;
+  return !n.empty() && !impl_->result_scene && n.front()->GetVisibility();
 }
 
 PickedFeature ModelScene::selection() const {

@@ -20,6 +20,7 @@ namespace shellsph::desktop {
 struct Overlays {
   bool surface = true, particles = true, stress_points = false, supports = true, probes = true,
        undeformed_outline = true;
+  bool names = false;  // preview: the name of every edge and region beside it
 };
 
 // A named edge or surface region of the model under the mouse (ModelScene::featureAt).
@@ -67,6 +68,10 @@ class ModelScene {
   // when the model is replaced.
   void setSelection(const PickedFeature& f);
   PickedFeature selection() const;
+  // The names drawn by Overlays::names (edges, then regions; empty without a model), and
+  // whether they show now.
+  std::vector<std::string> nameLabels() const;
+  bool namesShown() const;
   // The name label of the selection (empty when none), and where it is anchored [m].
   std::string selectionLabel() const;
   Vec3 selectionAnchor() const;
