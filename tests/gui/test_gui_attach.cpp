@@ -4,8 +4,9 @@
 // its menu adds a support and a load that appear in the case tree and the property editor; undo
 // takes them away again. On the imported-mesh case the same for the Gmsh physical surface: a
 // pressure on the region. Screenshots of the selection and the menus go to the screenshot
-// folder (gui_attach_edge.png, gui_attach_region.png, gui_attach_region_view.png) to be looked
-// at; View > Edge and region names writes the file's names (gui_attach_names.png).
+// folder (gui_attach_edge.png, gui_attach_point.png, gui_attach_region.png,
+// gui_attach_region_view.png) to be looked at; View > Edge and region names writes the file's names
+// (gui_attach_names.png).
 #include <QAction>
 #include <QApplication>
 #include <QDir>
@@ -114,6 +115,11 @@ class TestGuiAttach : public QObject {
                   << "l:edge_moment";
     QCOMPARE(edge, expected_edge);
     QCOMPARE(region, QStringList{"l:pressure"});
+    QStringList point;
+    for (const auto& o : attach_options(c, AttachTarget::Point))
+      point << QString(o.support ? "s:" : "l:") + QString::fromStdString(o.type);
+    QCOMPARE(point,
+             (QStringList{"s:constraint", "s:symmetry_plane", "l:point_force", "l:point_moment"}));
     // An option that does not fit its target is refused, the case unchanged.
     Case d = c;
     QVERIFY_THROWS_EXCEPTION(std::invalid_argument,
@@ -205,6 +211,34 @@ class TestGuiAttach : public QObject {
     w.action("undo")->trigger();
     QCOMPARE(w.document()->currentCase().loads.size(), before.loads.size());
     QCOMPARE(w.document()->currentCase().supports.size(), before.supports.size());
+    QCOMPARE(case_to_json(w.document()->currentCase()), case_to_json(before));
+
+    // At the plate's centre no edge is near: the menu offers point supports and point loads at
+    // the particle there; a point force lands on that particle's position.
+    QVERIFY(test::wait_for_preview(w));
+    const Vec3 centre{lx / 2, ly / 2, 0};
+    QTest::mouseClick(w.view(), Qt::RightButton, {},
+                      widget_pos(w, to_display(w, centre).toPoint()));
+    QVERIFY(
+        wait_until([&] { return qobject_cast<QMenu*>(QApplication::activePopupWidget()); }, 5000));
+    auto* point_menu = qobject_cast<QMenu*>(QApplication::activePopupWidget());
+    QVERIFY(!point_menu->findChild<QMenu*>("attachSupportMenu"));
+    QVERIFY(point_menu->findChild<QMenu*>("attachPointSupportMenu"));
+    QVERIFY(find_action(point_menu, "attachPointSupport:constraint"));
+    QVERIFY(!find_action(point_menu, "attachPointSupport:clamped"));
+    QVERIFY(
+        window_with_menus(w, {point_menu}).save(QDir(out_dir()).filePath("gui_attach_point.png")));
+    QAction* force = find_action(point_menu, "attachPointLoad:point_force");
+    QVERIFY(force);
+    force->trigger();
+    point_menu->close();
+    const Case& with_force = w.document()->currentCase();
+    QCOMPARE(with_force.loads.size(), before.loads.size() + 1);
+    QCOMPARE(with_force.loads.back().type, LoadType::PointForce);
+    // The particle's position: within a spacing of the point clicked.
+    const double off = norm(with_force.loads.back().location - centre);
+    QVERIFY2(off < before.discretisation.spacing, qPrintable(QString::number(off)));
+    w.action("undo")->trigger();
     QCOMPARE(case_to_json(w.document()->currentCase()), case_to_json(before));
   }
 

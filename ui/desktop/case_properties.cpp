@@ -258,32 +258,40 @@ void set_text(Case& c, const std::string& section, std::size_t item, const std::
                                 "' is not allowed");
 }
 
-// The item `option` appended to `c` on `name`, its fields set; false (and `c` as it may now
-// be, the caller discards it) when the schema says the target's field does not apply to it.
-bool append(Case& c, const AttachOption& o, AttachTarget target, const std::string& name) {
-  if (o.support) {
-    const std::size_t i = c.supports.size();
+// The item `option` appended to `c` on the edge or region `name`, or at the particle nearest to
+// `location`, its fields set; false (and `c` as it may now be, the caller discards it) when the
+// schema says the target's field does not apply to it.
+bool append(Case& c, const AttachOption& o, AttachTarget target, const std::string& name,
+            const Vec3& location) {
+  const std::string section = o.support ? "supports" : "loads";
+  const std::size_t i = o.support ? c.supports.size() : c.loads.size();
+  if (o.support)
     c.supports.emplace_back();
-    set_text(c, "supports", i, "type", o.type);
-    // An edge support acts on an edge (supports.N.on, where it applies, stays "edge").
-    if (target != AttachTarget::Edge || !row("supports", i, "edge").applies_to(c, i)) return false;
-    set_text(c, "supports", i, "edge", name);
-    return true;
+  else
+    c.loads.emplace_back();
+  set_text(c, section, i, "type", o.type);
+  switch (target) {
+    case AttachTarget::Edge:
+      // A support acts on an edge unless told otherwise (supports.N.on stays "edge").
+      if (!row(section, i, "edge").applies_to(c, i)) return false;
+      set_text(c, section, i, "edge", name);
+      return true;
+    case AttachTarget::Region: {
+      if (o.support || !row(section, i, "area").applies_to(c, i)) return false;
+      set_text(c, section, i, "area", std::string(to_string(LoadArea::Region)));
+      if (!row(section, i, "region").applies_to(c, i)) return false;
+      set_text(c, section, i, "region", name);
+      return true;
+    }
+    case AttachTarget::Point:
+      if (o.support) {
+        if (!row(section, i, "on").applies_to(c, i)) return false;
+        set_text(c, section, i, "on", std::string(to_string(SupportTarget::Point)));
+      }
+      if (!row(section, i, "location").applies_to(c, i)) return false;
+      return row(section, i, "location").set(c, i, Value(location));
   }
-  const std::size_t i = c.loads.size();
-  c.loads.emplace_back();
-  set_text(c, "loads", i, "type", o.type);
-  if (target == AttachTarget::Edge) {
-    if (!row("loads", i, "edge").applies_to(c, i)) return false;
-    set_text(c, "loads", i, "edge", name);
-    return true;
-  }
-  const schema::Field& area = row("loads", i, "area");
-  if (!area.applies_to(c, i)) return false;
-  set_text(c, "loads", i, "area", std::string(to_string(LoadArea::Region)));
-  if (!row("loads", i, "region").applies_to(c, i)) return false;
-  set_text(c, "loads", i, "region", name);
-  return true;
+  return false;
 }
 
 }  // namespace
@@ -296,18 +304,19 @@ std::vector<AttachOption> attach_options(const Case& c, AttachTarget target) {
       if (support && choice.name == to_string(SupportType::Free)) continue;
       AttachOption o{support, choice.name, qs(choice.label)};
       Case trial = c;
-      if (append(trial, o, target, "edge_or_region")) out.push_back(o);
+      if (append(trial, o, target, "edge_or_region", {0, 0, 0})) out.push_back(o);
     }
   }
   return out;
 }
 
-NodeRef attach(Case& c, const AttachOption& option, AttachTarget target, const std::string& name) {
+NodeRef attach(Case& c, const AttachOption& option, AttachTarget target, const std::string& name,
+               const Vec3& location) {
   Case after = c;
-  if (!append(after, option, target, name))
+  const char* where[] = {"an edge", "a region", "a point"};
+  if (!append(after, option, target, name, location))
     throw std::invalid_argument((option.support ? "a support of type " : "a load of type ") +
-                                option.type + " cannot act on " +
-                                (target == AttachTarget::Edge ? "an edge" : "a region"));
+                                option.type + " cannot act on " + where[int(target)]);
   c = std::move(after);
   return option.support ? NodeRef{Section::Supports, NodeKind::Support, int(c.supports.size()) - 1}
                         : NodeRef{Section::Loads, NodeKind::Load, int(c.loads.size()) - 1};

@@ -59,22 +59,26 @@ Property find_property(const Case& c, const std::string& path);
 // The edge names of the generated patch for a geometry (case.hpp documents them).
 QStringList edge_name_list(const Case& c);
 
-// What can be attached to a named edge or surface region picked in the 3D view, read from the
-// case schema (core/schema), not listed here: on an edge, every support condition of
-// supports.type but `free` (which adds no condition) and the load types whose `edge` field
-// applies; on a region, the load types whose `region` field applies once `area` is `region`.
-enum class AttachTarget { Edge, Region };
+// What can be attached to a named edge, a surface region or a particle picked in the 3D view,
+// read from the case schema (core/schema), not listed here: on an edge, every support condition
+// of supports.type but `free` (which adds no condition) and the load types whose `edge` field
+// applies; on a region, the load types whose `region` field applies once `area` is `region`; at a
+// point, the support conditions whose `location` applies once `on` is `point` and the load types
+// whose `location` applies.
+enum class AttachTarget { Edge, Region, Point };
 struct AttachOption {
   bool support = false;  // a support (supports.N.type), else a load (loads.N.type)
   std::string type;      // the type's name in case files ("clamped", "line_load")
   QString label;         // the schema's label of that choice ("Clamped", "Line load along an edge")
 };
 std::vector<AttachOption> attach_options(const Case& c, AttachTarget target);
-// Appends to `c` the support or load `option` acting on the edge or region `name`, its fields
-// set through the schema rows (supports.N.edge, loads.N.edge, loads.N.area, loads.N.region);
-// every other field keeps the default of an item added by hand. Returns the new item's node.
-// Throws std::invalid_argument when the option does not fit the target.
-NodeRef attach(Case& c, const AttachOption& option, AttachTarget target, const std::string& name);
+// Appends to `c` the support or load `option` acting on the edge or region `name`, or (Point) at
+// `location` [m], its fields set through the schema rows (supports.N.edge, .on, .location,
+// loads.N.edge, .area, .region, .location); every other field keeps the default of an item added
+// by hand. Returns the new item's node. Throws std::invalid_argument when the option does not fit
+// the target.
+NodeRef attach(Case& c, const AttachOption& option, AttachTarget target, const std::string& name,
+               const Vec3& location = {0, 0, 0});
 
 // Parsing of typed text: numbers in C locale with scientific notation ("2.1e11", "1E-3").
 bool parse_number(const QString& text, double* out);

@@ -103,16 +103,22 @@ class MainWindow : public QMainWindow {
   // whether they show.
   std::vector<std::string> nameLabels() const { return scene_->nameLabels(); }
   bool namesShown() const { return scene_->namesShown(); }
-  // What can be attached to `f` (case_properties: attach_options): "Add support on NAME" and
-  // "Add load on NAME" submenus whose actions are named "attachSupport:TYPE" and
-  // "attachLoad:TYPE"; triggering one attaches it (attachTo). Null for Kind::None.
-  QMenu* attachMenu(const PickedFeature& f, QWidget* parent);
+  // The particle of the modelled part under `pixel` as a Kind::Point feature (None when the ray
+  // misses the model or hits a mirrored copy).
+  PickedFeature particleAt(QPoint pixel) const;
+  // What can be attached to the edge or region `f` and at the particle `point` (either may be
+  // Kind::None; case_properties: attach_options): "Add support on NAME" and "Add load on NAME"
+  // submenus whose actions are named "attachSupport:TYPE" and "attachLoad:TYPE", and "Add point
+  // support / load at particle N" with "attachPointSupport:TYPE" and "attachPointLoad:TYPE";
+  // triggering one attaches it (attachTo). Null when both are None.
+  QMenu* attachMenu(const PickedFeature& f, QWidget* parent, const PickedFeature& point = {});
   // Adds the support or load `o` on `f` as one undoable edit and selects the new item in the
   // case tree (its properties in the editor). False with a status-bar message while a run is
   // going or when `f` is not an edge or region of the model shown.
   bool attachTo(const PickedFeature& f, const AttachOption& o);
   // The view's context menu (right click, or a click while "Attach to edge or region" is on):
-  // selects what lies at `pixel` and opens attachMenu at `global` (screen coordinates).
+  // selects the edge or region at `pixel`, finds the particle there, and opens attachMenu at
+  // `global` (screen coordinates).
   void showAttachMenu(QPoint pixel, QPoint global);
   // The help window (Help > User guide / Field reference / Supports); nullptr until opened.
   QTextBrowser* helpBrowser() const { return help_; }

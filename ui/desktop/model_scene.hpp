@@ -24,11 +24,14 @@ struct Overlays {
 };
 
 // A named edge or surface region of the model under the mouse (ModelScene::featureAt).
+// Point: a particle (MainWindow's menu offers point supports and loads there; featureAt itself
+// returns edges and regions only).
 struct PickedFeature {
-  enum class Kind { None, Edge, Region };
+  enum class Kind { None, Edge, Region, Point };
   Kind kind = Kind::None;
   std::string name;
   double distance_px = 0;  // Edge: distance of the pixel from the edge as drawn [device px]
+  int particle = -1;       // Point: the model particle
   bool operator==(const PickedFeature& o) const { return kind == o.kind && name == o.name; }
 };
 
