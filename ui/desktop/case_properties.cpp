@@ -242,6 +242,86 @@ QStringList edge_name_list(const Case& c) {
   return out;
 }
 
+namespace {
+
+// The schema row of a list item's field ("supports", 3, "edge"); throws when there is none.
+const schema::Field& row(const std::string& section, std::size_t item, const std::string& key) {
+  const schema::Located at = schema::locate(section + "." + std::to_string(item) + "." + key);
+  if (!at.field) throw std::logic_error("no schema row for " + section + "." + key);
+  return *at.field;
+}
+
+void set_text(Case& c, const std::string& section, std::size_t item, const std::string& key,
+              const std::string& value) {
+  if (!row(section, item, key).set(c, item, Value(value)))
+    throw std::invalid_argument(section + "." + std::to_string(item) + "." + key + ": '" + value +
+                                "' is not allowed");
+}
+
+// The item `option` appended to `c` on the edge or region `name`, or at the particle nearest to
+// `location`, its fields set; false (and `c` as it may now be, the caller discards it) when the
+// schema says the target's field does not apply to it.
+bool append(Case& c, const AttachOption& o, AttachTarget target, const std::string& name,
+            const Vec3& location) {
+  const std::string section = o.support ? "supports" : "loads";
+  const std::size_t i = o.support ? c.supports.size() : c.loads.size();
+  if (o.support)
+    c.supports.emplace_back();
+  else
+    c.loads.emplace_back();
+  set_text(c, section, i, "type", o.type);
+  switch (target) {
+    case AttachTarget::Edge:
+      // A support acts on an edge unless told otherwise (supports.N.on stays "edge").
+      if (!row(section, i, "edge").applies_to(c, i)) return false;
+      set_text(c, section, i, "edge", name);
+      return true;
+    case AttachTarget::Region: {
+      if (o.support || !row(section, i, "area").applies_to(c, i)) return false;
+      set_text(c, section, i, "area", std::string(to_string(LoadArea::Region)));
+      if (!row(section, i, "region").applies_to(c, i)) return false;
+      set_text(c, section, i, "region", name);
+      return true;
+    }
+    case AttachTarget::Point:
+      if (o.support) {
+        if (!row(section, i, "on").applies_to(c, i)) return false;
+        set_text(c, section, i, "on", std::string(to_string(SupportTarget::Point)));
+      }
+      if (!row(section, i, "location").applies_to(c, i)) return false;
+      return row(section, i, "location").set(c, i, Value(location));
+  }
+  return false;
+}
+
+}  // namespace
+
+std::vector<AttachOption> attach_options(const Case& c, AttachTarget target) {
+  std::vector<AttachOption> out;
+  for (const bool support : {true, false}) {
+    const schema::Field& type = row(support ? "supports" : "loads", 0, "type");
+    for (const schema::Choice& choice : type.choices) {
+      if (support && choice.name == to_string(SupportType::Free)) continue;
+      AttachOption o{support, choice.name, qs(choice.label)};
+      Case trial = c;
+      if (append(trial, o, target, "edge_or_region", {0, 0, 0})) out.push_back(o);
+    }
+  }
+  return out;
+}
+
+NodeRef attach(Case& c, const AttachOption& option, AttachTarget target, const std::string& name,
+               const Vec3& location) {
+  Case after = c;
+  const char* where[] = {"an edge", "a region", "a point"};
+  if (!append(after, option, target, name, location))
+    throw std::invalid_argument((option.support ? "a support of type " : "a load of type ") +
+                                option.type + " cannot act on " + where[int(target)]);
+  c = std::move(after);
+  return option.support ? NodeRef{Section::Supports, NodeKind::Support, int(c.supports.size()) - 1}
+                        : NodeRef{Section::Loads, NodeKind::Load, int(c.loads.size()) - 1};
+}
+
 std::vector<Property> properties_for(const Case& c, const NodeRef& n) {
   const auto in = [](int i, std::size_t size) { return i >= 0 && std::size_t(i) < size; };
   switch (n.kind) {
