@@ -38,8 +38,14 @@ bool ConstrainedSolve::setup(const std::vector<int>& sp_offset, const std::vecto
   stress_points_ = static_cast<int>(sp_offset.size()) - 1;
   std::string why;
   const bool eliminable = elim_.build(first, rows, &why);
-  // Elimination only while the slaves' expansions stay about as short as the rows themselves.
-  Mode mode = eliminable && elim_.expansion_terms() <= 4 * rows.dof.size() + 64
+  // Elimination only while each slave expands into at most about one master term (rows fixing a
+  // component, ties): a row of an MLS field constraint spans the ten to thirty particles of its
+  // support, and eliminating its slave couples every stress point touching that slave to all of
+  // them: more stiffness entries, more fill, and the slow path of the assembly (the roof at
+  // spacing 0.5 m: assembly 0.19 s against 0.017 s, 196 k against 132 k entries; the pinched
+  // cylinder at 14.7 m: 1.49 s against 0.065 s, 2.7 s against 0.87 s for the whole run, with
+  // the same answers). The augmented Lagrangian keeps the system symmetric positive definite.
+  Mode mode = eliminable && elim_.expansion_terms() <= static_cast<std::size_t>(rows.size())
                   ? Mode::Elimination
                   : Mode::AugmentedLagrangian;
   if (const char* env = std::getenv("SHELLSPH_SUPPORTS")) {  // diagnostics: elimination | augmented
