@@ -443,6 +443,12 @@ class SceneLogic : public QObject {
     const double c = 0.5 * (s11 + s22), rr = std::hypot(0.5 * (s11 - s22), s12);
     const auto s1 = field_values(f, {Field::StressS1, ShellSurface::Top}, {0.1});
     QVERIFY(std::abs(s1[0] - (c + rr)) < 1e-9 * rr);
+    // Direction I of the top-surface stress: the normal stress along it is the value I.
+    const double th = principal_angles(f, {Field::StressS1, ShellSurface::Top}, {0.1})[0];
+    const double cs = std::cos(th), sn = std::sin(th);
+    const double along = s11 * cs * cs + s22 * sn * sn + 2 * s12 * sn * cs;
+    QVERIFY(std::abs(along - s1[0]) < 1e-9 * rr);
+    QVERIFY_THROWS_EXCEPTION(InputError, principal_angles(f, {Field::StressS1, ShellSurface::Top}));
     QVERIFY_THROWS_EXCEPTION(InputError, field_values(f, {Field::StressS1, ShellSurface::Top}));
   }
   void smoothing_keeps_linear_fields_and_damps_spikes() {

@@ -212,43 +212,42 @@ DisplayUnit display_unit(const std::string& si_unit, double max_abs) {
 
 namespace {
 
-// In-plane tensor (s11, s22, s12) of a principal field at particle a.
-Vec3 principal_tensor(const Frame& frame, FieldSelection sel, std::size_t a) {
-  if (sel.field == Field::MembraneN1 || sel.field == Field::MembraneN2) return frame.membrane[a];
-  if (sel.field == Field::MomentM1 || sel.field == Field::MomentM2) return frame.moment[a];
-  return {0, 0, 0};
-}
-
 // Stress (s11, s22, s12) on a shell surface: n / h + z 12 m / h^3 at z = +-h/2 (or 0).
 Vec3 surface_stress(const Vec3& n, const Vec3& m, double h, ShellSurface s) {
   const double z = s == ShellSurface::Top ? 1.0 : s == ShellSurface::Bottom ? -1.0 : 0.0;
   return (1.0 / h) * n + (z * 6.0 / (h * h)) * m;
 }
 
-std::pair<double, double> principal_pair(const Vec3& t) {
-  const double c = 0.5 * (t[0] + t[1]);
-  const double r = std::hypot(0.5 * (t[0] - t[1]), t[2]);
-  return {c + r, c - r};
+// The in-plane tensor (t11, t22, t12) whose principal values and directions a principal field
+// shows, at every particle: n, m, or the stress on the selected surface. The one place that
+// knows which tensor belongs to which principal field.
+std::vector<Vec3> principal_tensors(const Frame& frame, FieldSelection sel,
+                                    const std::vector<double>& thickness) {
+  require(is_principal(sel.field), "field",
+          "'" + field_info(sel).key + "' has no principal direction");
+  require(!frame.membrane.empty() && frame.moment.size() == frame.membrane.size(), "field",
+          "frame has no resultants for field '" + field_info(sel).key + "'");
+  const bool stress = sel.field == Field::StressS1 || sel.field == Field::StressS2;
+  if (!stress)
+    return sel.field == Field::MembraneN1 || sel.field == Field::MembraneN2 ? frame.membrane
+                                                                            : frame.moment;
+  std::vector<Vec3> out(frame.membrane.size());
+  for (std::size_t a = 0; a < out.size(); ++a) {
+    require(a < thickness.size() && thickness[a] > 0, "field",
+            "principal stresses need the shell thickness of every particle");
+    out[a] = surface_stress(frame.membrane[a], frame.moment[a], thickness[a], sel.surface);
+  }
+  return out;
 }
 
 }  // namespace
 
 std::vector<double> principal_angles(const Frame& frame, FieldSelection sel,
                                      const std::vector<double>& thickness) {
-  require(is_principal(sel.field), "field",
-          "'" + field_info(sel).key + "' has no principal direction");
-  require(!frame.membrane.empty() && frame.moment.size() == frame.membrane.size(), "field",
-          "frame has no resultants for field '" + field_info(sel).key + "'");
-  std::vector<double> out(frame.membrane.size());
-  for (std::size_t a = 0; a < out.size(); ++a) {
-    Vec3 t = principal_tensor(frame, sel, a);
-    if (sel.field == Field::StressS1 || sel.field == Field::StressS2) {
-      require(a < thickness.size() && thickness[a] > 0, "field",
-              "principal stresses need the shell thickness of every particle");
-      t = surface_stress(frame.membrane[a], frame.moment[a], thickness[a], sel.surface);
-    }
-    out[a] = 0.5 * std::atan2(2 * t[2], t[0] - t[1]);
-  }
+  const std::vector<Vec3> t = principal_tensors(frame, sel, thickness);
+  std::vector<double> out(t.size());
+  for (std::size_t a = 0; a < out.size(); ++a)
+    out[a] = 0.5 * std::atan2(2 * t[a][2], t[a][0] - t[a][1]);
   return out;
 }
 
@@ -256,21 +255,15 @@ std::vector<double> field_values(const Frame& frame, FieldSelection sel,
                                  const std::vector<double>& thickness) {
   const std::string missing = "frame has no values for field '" + field_info(sel).key + "'";
   if (is_principal(sel.field)) {
-    require(!frame.membrane.empty() && frame.moment.size() == frame.membrane.size(), "field",
-            missing);
-    const bool first = sel.field == Field::MembraneN1 || sel.field == Field::MomentM1 ||
-                       sel.field == Field::StressS1;
-    std::vector<double> out(frame.membrane.size());
-    for (std::size_t a = 0; a < out.size(); ++a) {
-      Vec3 t = principal_tensor(frame, sel, a);
-      if (sel.field == Field::StressS1 || sel.field == Field::StressS2) {
-        require(a < thickness.size() && thickness[a] > 0, "field",
-                "principal stresses need the shell thickness of every particle");
-        t = surface_stress(frame.membrane[a], frame.moment[a], thickness[a], sel.surface);
-      }
-      const auto p = principal_pair(t);
-      out[a] = first ? p.first : p.second;
-    }
+    // Principal values: centre +- radius of Mohr's circle (I the larger).
+    const double sign = sel.field == Field::MembraneN1 || sel.field == Field::MomentM1 ||
+                                sel.field == Field::StressS1
+                            ? 1.0
+                            : -1.0;
+    const std::vector<Vec3> t = principal_tensors(frame, sel, thickness);
+    std::vector<double> out(t.size());
+    for (std::size_t a = 0; a < out.size(); ++a)
+      out[a] = 0.5 * (t[a][0] + t[a][1]) + sign * std::hypot(0.5 * (t[a][0] - t[a][1]), t[a][2]);
     return out;
   }
   if (sel.field == Field::VonMises) {
