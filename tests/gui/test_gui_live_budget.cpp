@@ -1,8 +1,10 @@
 // The live-view budget (ui/desktop/live_budget.hpp) with given CPU figures: a frame is allowed
-// only while the display's CPU since the run started is within 10 % of the solver's and the
-// mode's interval has passed; Off never, Unlimited whenever the interval has passed. And the
-// CPU split of this process is sane (display = this thread; a busy second thread is solver).
+// only while the display's CPU since the run started, plus what a frame was measured to cost,
+// is within 10 % of the solver's and the mode's interval has passed; Off never, Unlimited
+// whenever the interval has passed. And the CPU split of this process is sane (display = this
+// thread; a busy second thread is solver).
 #include <QTest>
+#include <algorithm>
 #include <cmath>
 #include <ctime>
 #include <thread>
@@ -16,15 +18,63 @@ class TestLiveBudget : public QObject {
  private slots:
   void budgetDecides() {
     LiveBudget b;
-    b.start({1.0, 5.0}, 0.0);           // CPU already used before the run does not count
-    QVERIFY(b.allow({1.0, 5.0}, 0.2));  // nothing used yet: 0 <= 0
-    b.shown(0.2);
+    b.start({1.0, 5.0}, 0.0);  // CPU already used before the run does not count
+    b.measure({1.0, 5.0});     // the run's start cost nothing: both estimates 0
+    QCOMPARE(b.frameCost(), 0.0);
+    QCOMPARE(b.statusCost(), 0.0);
+    QVERIFY(b.allow({1.0, 5.0}, 0.2));  // nothing used yet: 0 + 0 <= 0
+    b.shown(0.2, {1.0, 5.0});
     QVERIFY(!b.allow({1.0, 6.0}, 0.25));  // interval 0.1 s not passed
-    QVERIFY(!b.allow({1.2, 6.0}, 0.5));   // display 0.2 s > 10 % of 1 s solver
-    QVERIFY(b.allow({1.2, 7.0}, 0.5));    // 0.2 <= 0.1 * 2
+    b.measure({1.2, 6.0});                // that frame cost 0.2 s
+    QVERIFY(std::abs(b.frameCost() - 0.2) < 1e-12);
+    QVERIFY(!b.allow({1.2, 8.0}, 0.5));  // 0.2 used fits 10 % of 3 s, but not 0.2 + 0.2 more
+    QVERIFY(b.allow({1.2, 9.0}, 0.6));   // 0.2 + 0.2 <= 0.1 * 4
     const CpuSplit u = b.used({1.2, 7.0});
     QVERIFY(std::abs(u.display - 0.2) < 1e-12);
     QVERIFY(std::abs(u.solver - 2.0) < 1e-12);
+  }
+
+  // Refused at 0.5 s for 1 s of solver CPU missing: no check is worth a CPU sample before the
+  // solver could have earned it on every core, except the status line's 5 s.
+  void noSampleBeforeTheBudgetCanFit() {
+    LiveBudget b;
+    b.start({0, 0}, 0);
+    b.shown(0.1, {0, 0});
+    b.statusShown(0.1, {0, 0});
+    b.measure({0.1, 1.0});               // a frame costs 0.1 s
+    QVERIFY(!b.allow({0.1, 1.0}, 0.5));  // needs 0.2 <= 0.1 * solver: 1 s more
+    const double cores = std::max(1u, std::thread::hardware_concurrency());
+    QVERIFY(!b.due(0.5 + 0.9 / cores));
+    QVERIFY(b.due(0.5 + 1.1 / cores));
+    LiveBudget slow;  // a long wait still lets the status line move every 5 s
+    slow.start({0, 0}, 0);
+    slow.statusShown(0.0, {0, 0});
+    slow.measure({1.0, 1.0});
+    QVERIFY(!slow.allowStatus({1.0, 1.0}, 1.5));
+    QVERIFY(!slow.due(4.9));
+    QVERIFY(slow.due(5.0));
+  }
+
+  // The cost of a status update is measured on its own; one shown with a frame is part of the
+  // frame's repaint.
+  void statusCostMeasured() {
+    LiveBudget b;
+    b.start({0, 0}, 0);
+    b.statusShown(1.0, {0.1, 2.0});
+    b.measure({0.15, 2.0});
+    QVERIFY(std::abs(b.statusCost() - 0.05) < 1e-12);
+    QVERIFY(b.allowStatus({0.15, 2.0}, 2.1));   // 0.15 + 0.05 <= 0.2
+    QVERIFY(!b.allowStatus({0.16, 2.0}, 2.1));  // 0.21 > 0.2
+    b.shown(3.0, {0.2, 5.0});
+    b.statusShown(3.0, {0.2, 5.0});
+    b.measure({0.5, 5.0});
+    QVERIFY(std::abs(b.frameCost() - 0.3) < 1e-12);
+    QVERIFY(std::abs(b.statusCost() - 0.05) < 1e-12);
+    // Frames first: a status update alone must leave room for a frame's 0.3 s.
+    QVERIFY(!b.allowStatus({0.5, 6.0}, 4.5));  // 0.5 + 0.05 <= 0.6, but not + 0.3
+    QVERIFY(b.allowStatus({0.5, 8.5}, 4.5));   // 0.5 + 0.05 + 0.3 <= 0.85
+    b.setMode(LiveMode::Off);                  // no frames to leave room for
+    QVERIFY(b.allowStatus({0.5, 6.0}, 4.5));
   }
 
   void modes() {
@@ -35,7 +85,7 @@ class TestLiveBudget : public QObject {
     b.setMode(LiveMode::Unlimited);
     QVERIFY(b.allow({50, 1}, 100));  // no CPU limit
     b.setMode(LiveMode::EverySecond);
-    b.shown(10);
+    b.shown(10, {0, 0});
     QVERIFY(!b.allow({0, 100}, 10.5));
     QVERIFY(b.allow({0, 100}, 11.0));
     QVERIFY(!b.allow({20, 100}, 12.0));  // a ceiling under the same budget
@@ -49,7 +99,7 @@ class TestLiveBudget : public QObject {
     LiveBudget b;
     b.start({0, 0}, 0);
     QVERIFY(b.allowStatus({0, 1}, 0.05));
-    b.statusShown(0.05);
+    b.statusShown(0.05, {0, 1});
     QVERIFY(!b.allowStatus({0, 10}, 0.9));   // within a second
     QVERIFY(b.allowStatus({0.5, 10}, 1.1));  // 0.5 <= 10 % of 10
     QVERIFY(!b.allowStatus({2, 10}, 2.0));   // over budget

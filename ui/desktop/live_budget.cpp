@@ -4,6 +4,7 @@
 #include <cmath>
 #include <ctime>
 #include <limits>
+#include <thread>
 
 #ifdef __linux__
 #include <cstdio>
@@ -76,15 +77,71 @@ void LiveBudget::start(const CpuSplit& cpu, double wall) {
   start_ = cpu;
   last_shown_ = wall - 1e9;
   last_status_ = wall - 1e9;
+  not_before_ = wall - 1e9;
+  // The first check measures the repaint of the run's start (controls disabled, status set).
+  last_ = Last::Start;
+  display_at_last_ = cpu.display;
 }
 
-bool LiveBudget::allowStatus(const CpuSplit& cpu, double wall) const {
+void LiveBudget::measure(const CpuSplit& cpu) {
+  const double cost = std::max(0.0, cpu.display - display_at_last_);
+  switch (last_) {
+    case Last::None:
+      return;
+    case Last::Start:  // stands for both until they are measured
+      if (frame_cost_ < 0) frame_cost_ = cost;
+      if (status_cost_ < 0) status_cost_ = cost;
+      break;
+    case Last::Frame:
+      frame_cost_ = cost;
+      break;
+    case Last::Status:
+      status_cost_ = cost;
+      break;
+  }
+  last_ = Last::None;
+}
+
+bool LiveBudget::fits(const CpuSplit& cpu, double cost, double wall) {
+  const CpuSplit u = used(cpu);
+  const double need = u.display + std::max(0.0, cost);
+  if (need <= fraction_ * u.solver) return true;
+  // The solver earns the missing CPU at most on every core at once.
+  const double missing = need / fraction_ - u.solver;
+  const double cores = std::max(1u, std::thread::hardware_concurrency());
+  not_before_ = std::max(not_before_, wall + missing / cores);
+  return false;
+}
+
+bool LiveBudget::due(double wall) const {
+  if (mode_ != LiveMode::Unlimited && wall - last_status_ >= 5.0) return true;  // see allowStatus
+  if (wall < not_before_) return false;
+  const double status_interval = mode_ == LiveMode::Unlimited ? 0.1 : 1.0;
+  return wall - last_shown_ >= minInterval() || wall - last_status_ >= status_interval;
+}
+
+bool LiveBudget::allowStatus(const CpuSplit& cpu, double wall) {
   const double since = wall - last_status_;
   if (mode_ == LiveMode::Unlimited) return since >= 0.1;
   if (since < 1.0) return false;
   if (since >= 5.0) return true;  // the status line never stands still for longer
-  const CpuSplit u = used(cpu);
-  return u.display <= fraction_ * u.solver;
+  // Frames carry the status too: a status update alone leaves room for the next frame.
+  const double frame = mode_ == LiveMode::Off ? 0.0 : std::max(0.0, frame_cost_);
+  return fits(cpu, std::max(0.0, status_cost_) + frame, wall);
+}
+
+void LiveBudget::statusShown(double wall, const CpuSplit& cpu) {
+  last_status_ = wall;
+  if (last_ != Last::Frame) {  // with a frame, the frame's repaint shows it
+    last_ = Last::Status;
+    display_at_last_ = cpu.display;
+  }
+}
+
+void LiveBudget::shown(double wall, const CpuSplit& cpu) {
+  last_shown_ = wall;
+  last_ = Last::Frame;
+  display_at_last_ = cpu.display;
 }
 
 CpuSplit LiveBudget::used(const CpuSplit& cpu) const {
@@ -106,13 +163,12 @@ double LiveBudget::minInterval() const {
   return std::numeric_limits<double>::infinity();
 }
 
-bool LiveBudget::allow(const CpuSplit& cpu, double wall) const {
+bool LiveBudget::allow(const CpuSplit& cpu, double wall) {
   if (mode_ == LiveMode::Off) return false;
   if (wall - last_shown_ < minInterval()) return false;
   if (mode_ == LiveMode::Unlimited) return true;
   // Every mode but Unlimited keeps to the budget: a fixed rate is a ceiling, not a promise.
-  const CpuSplit u = used(cpu);
-  return u.display <= fraction_ * u.solver;
+  return fits(cpu, frame_cost_, wall);
 }
 
 const char* to_string(LiveMode m) {

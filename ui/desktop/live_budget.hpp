@@ -25,6 +25,13 @@ struct CpuSplit {
 };
 CpuSplit sample_cpu_split();
 
+// Decides when the live view may show a frame or update the status line. Predictive: an
+// update is shown only if the display's CPU since the run started, plus what the update is
+// expected to cost, stays within the fraction of the solver's CPU. What an update costs is
+// measured: the display CPU from showing it to the next check (its repaint: on software OpenGL
+// each one recomposes the whole window with its GL views). The estimates carry over to the
+// next run in the same window; before the first measurement the repaint at the run's start
+// stands for both.
 class LiveBudget {
  public:
   explicit LiveBudget(double fraction = 0.10) : fraction_(fraction) {}
@@ -33,27 +40,42 @@ class LiveBudget {
   double fraction() const { return fraction_; }
   // A run starts: `cpu` and `wall` [s] are the reference for what follows.
   void start(const CpuSplit& cpu, double wall);
+  // Is a check worth a CPU sample at `wall` (sampling reads /proc)? False while the mode's
+  // interval has not passed for either kind of update, or while the solver cannot yet have
+  // earned the next update even at full speed on every core.
+  bool due(double wall) const;
   // May a live frame be shown now? `cpu` is the current split, `wall` the current time [s].
-  // When true the caller shows one and calls shown(wall).
-  bool allow(const CpuSplit& cpu, double wall) const;
-  void shown(double wall) { last_shown_ = wall; }
-  // May the status line (step, ETA, progress bar) be updated now? On software OpenGL every
-  // repaint of the window recomposes all its GL views, so the solver's progress (up to 20 per
-  // second) is shown at most once a second (Unlimited: every 0.1 s), within the same budget in
-  // every mode but Unlimited, and at least every 5 s.
-  bool allowStatus(const CpuSplit& cpu, double wall) const;
-  void statusShown(double wall) { last_status_ = wall; }
+  // When true the caller shows one and calls shown(wall, cpu).
+  bool allow(const CpuSplit& cpu, double wall);
+  void shown(double wall, const CpuSplit& cpu);
+  // May the status line (step, ETA, progress bar) be updated now? At most once a second
+  // (Unlimited: every 0.1 s), within the same budget in every mode but Unlimited, and at
+  // least every 5 s. A status update shown with a frame costs nothing extra (one repaint);
+  // one shown alone must leave room for the next frame (frames first).
+  bool allowStatus(const CpuSplit& cpu, double wall);
+  void statusShown(double wall, const CpuSplit& cpu);
+  // At every check: attributes the display CPU since the last update shown to it.
+  void measure(const CpuSplit& cpu);
   // Display and solver CPU since start() [s].
   CpuSplit used(const CpuSplit& cpu) const;
   // Minimum interval between live frames of the mode [s] (infinite for Off).
   double minInterval() const;
+  // Expected display CPU of a live frame and of a status update [s] (negative: not measured).
+  double frameCost() const { return frame_cost_; }
+  double statusCost() const { return status_cost_; }
 
  private:
+  enum class Last { None, Start, Frame, Status };
+  bool fits(const CpuSplit& cpu, double cost, double wall);
   LiveMode mode_ = LiveMode::Automatic;
   double fraction_;
   CpuSplit start_;
   double last_shown_ = -1e300;
   double last_status_ = -1e300;
+  double not_before_ = -1e300;  // no update can fit before then (see due())
+  Last last_ = Last::None;      // the update whose cost measure() attributes next
+  double display_at_last_ = 0;  // display CPU when it was shown
+  double frame_cost_ = -1, status_cost_ = -1;
 };
 
 const char* to_string(LiveMode m);

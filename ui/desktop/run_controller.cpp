@@ -109,19 +109,26 @@ void RunController::flushProgress() {
 }
 
 void RunController::flushLive() {
+  if (!pending_ && !pending_progress_) return;
   const double now = wall_.elapsed() / 1000.0;
-  if (pending_progress_ && state_ != State::Paused &&
-      budget_.allowStatus(sample_cpu_split(), now)) {
-    budget_.statusShown(now);
+  const bool paused = state_ == State::Paused;
+  if (!paused && !budget_.due(now)) return;  // no CPU sample (it reads /proc) when none is due
+  const CpuSplit cpu = sample_cpu_split();
+  budget_.measure(cpu);
+  // A paused run is being looked at: its newest frame is shown at once, whatever the mode.
+  if (pending_ && (paused || budget_.allow(cpu, now))) {
+    budget_.shown(now, cpu);
+    ++live_sent_;
+    emit liveUpdate(std::move(pending_));
+    pending_.reset();
+    if (!paused && pending_progress_) {  // the status goes with the frame: one repaint
+      budget_.statusShown(now, cpu);
+      flushProgress();
+    }
+  } else if (pending_progress_ && !paused && budget_.allowStatus(cpu, now)) {
+    budget_.statusShown(now, cpu);
     flushProgress();
   }
-  if (!pending_) return;
-  // A paused run is being looked at: its newest frame is shown at once, whatever the mode.
-  if (state_ != State::Paused && !budget_.allow(sample_cpu_split(), now)) return;
-  budget_.shown(now);
-  ++live_sent_;
-  emit liveUpdate(std::move(pending_));
-  pending_.reset();
 }
 
 CpuSplit RunController::cpuUsed() const {
