@@ -3,12 +3,16 @@
 # per live-view mode) under its own Xvfb and writes the section "GUI live view" of
 # docs/performance.md (between its markers; appended if missing).
 #   tests/gui/bench_gui_live.sh [--print] [BUILD_DIR] [CASE.json] [SPACING]
-# --print: the section on standard output instead (tools/report/performance.md.in uses that).
+# --print: the section on standard output instead (tools/report/performance.md.in uses that);
+# --table: only the measured table (for a further case or spacing under the same section).
 set -euo pipefail
 root="$(cd "$(dirname "$0")/../.." && pwd)"
 print=0
 if [[ "${1:-}" == "--print" ]]; then
   print=1
+  shift
+elif [[ "${1:-}" == "--table" ]]; then
+  print=2
   shift
 fi
 build="${1:-$root/build}"
@@ -21,6 +25,10 @@ trap 'kill "$xvfb" 2>/dev/null || true' EXIT
 for _ in $(seq 50); do xdpyinfo -display "$display" >/dev/null 2>&1 && break; sleep 0.1; done
 out="$(DISPLAY="$display" SHELLSPH_XSERVER_PID="$xvfb" OMP_NUM_THREADS=1 QT_QPA_PLATFORM=xcb \
   "$build/tests/gui/bench_gui_live" "$@")"
+if ((print == 2)); then
+  echo "$out"
+  exit 0
+fi
 section="$(cat <<TEXT
 ## GUI live view
 
