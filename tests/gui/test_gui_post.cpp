@@ -314,6 +314,9 @@ class TestGuiPost : public QObject {
     QVERIFY(p->height() >= 200);
     QVERIFY(w.view()->height() >= 250);
     QVERIFY(w.caseTree()->height() >= 120);
+    // The window is as asked: no panel's minimum makes it taller than the screen.
+    QVERIFY2(w.frameGeometry().height() <= 720 && w.height() <= 720,
+             qPrintable(QString("window %1 px high").arg(w.height())));
   }
 
   // Item 16: the manual is in the program; its sections explain every result field and the

@@ -14,6 +14,8 @@
 #include <QPlainTextEdit>
 #include <QProgressBar>
 #include <QPushButton>
+#include <QScrollArea>
+#include <QScrollBar>
 #include <QSpinBox>
 #include <QSplitter>
 #include <QStackedWidget>
@@ -76,7 +78,18 @@ StudyPanel::StudyPanel(QWidget* parent) : QWidget(parent), controller_(new Study
   auto* layout = new QHBoxLayout(this);
   layout->setContentsMargins(4, 4, 4, 4);
   auto* split = new QSplitter(Qt::Horizontal, this);
-  split->addWidget(createControls());
+  // The controls scroll when the panel is short: their full height would otherwise be the
+  // minimum of the dock area they share (tabbed with the plots), and the window's minimum
+  // height with it (no 1280 x 720 screen).
+  auto* controls = new QScrollArea(this);
+  controls->setObjectName("studyControls");
+  controls->setWidget(createControls());
+  controls->setWidgetResizable(true);
+  controls->setFrameShape(QFrame::NoFrame);
+  controls->setHorizontalScrollBarPolicy(Qt::ScrollBarAlwaysOff);
+  controls->setMinimumWidth(controls->widget()->sizeHint().width() +
+                            controls->verticalScrollBar()->sizeHint().width());
+  split->addWidget(controls);
   plot_stack_ = new QStackedWidget(this);
   auto* placeholder = new QLabel(tr("The work-precision diagram (relative error against wall "
                                     "time, log-log) appears here as each run finishes."),
