@@ -303,6 +303,19 @@ class TestGuiPost : public QObject {
     QVERIFY(!t->horizontalScrollBar()->isVisible());
   }
 
+  // Item 15 on a small screen: below 1400 px the Log is a tab next to Plots and Study; a run
+  // still brings the Plots tab in front (also when its plots appear only at the end).
+  void plotsInFrontOnASmallScreen() {
+    MainWindow w;
+    QVERIFY(test::show_case_file(w, kPlate, 0.05, QSize(1300, 900)));
+    QVERIFY(run_to_end(w));
+    auto* plot_dock = child<QDockWidget>(w, "plotDock");
+    auto* log_dock = child<QDockWidget>(w, "logDock");
+    QVERIFY(w.tabifiedDockWidgets(plot_dock).contains(log_dock));
+    QVERIFY(wait_until([&] { return !plot_dock->visibleRegion().isEmpty(); }, 10000));
+    QVERIFY(log_dock->visibleRegion().isEmpty());
+  }
+
   // Item 15: at 1280 x 720 the Study panel keeps its controls usable (screenshot to look at).
   void studyPanelAt1280x720() {
     MainWindow w;

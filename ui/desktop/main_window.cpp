@@ -542,7 +542,7 @@ void MainWindow::showEvent(QShowEvent* e) {
   bottom_arranged_ = true;
   if (width() < 1400) {
     tabifyDockWidget(plot_dock_, log_dock_);
-    plot_dock_->raise();
+    bringToFront(plot_dock_);
   }
   const int bottom = std::min(360, int(0.4 * height()));
   resizeDocks({study_dock_->isVisible() ? study_dock_ : plot_dock_}, {bottom}, Qt::Vertical);
@@ -550,6 +550,11 @@ void MainWindow::showEvent(QShowEvent* e) {
   QTimer::singleShot(0, this, [this] {
     updateReferenceTable(doc_->resultIsCurrent() ? doc_->result().get() : nullptr);
   });
+}
+
+void MainWindow::bringToFront(QDockWidget* dock) {
+  dock->lower();
+  dock->raise();
 }
 
 void MainWindow::closeEvent(QCloseEvent* e) {

@@ -111,6 +111,10 @@ class MainWindow : public QMainWindow {
   void showEvent(QShowEvent* e) override;
 
  private:
+  // Makes a tabbed dock the current tab of its group. QDockWidget switches tabs on raise(), but
+  // QWidget::raise() does nothing for its parent's last child: a dock raised earlier would stay
+  // behind a tab selected since.
+  static void bringToFront(QDockWidget* dock);
   // Layout (main_window.cpp)
   void createActions();
   void createMenus();

@@ -64,7 +64,7 @@ void MainWindow::updateStudyPanel() {
   if (!offered) study_->controller()->stop();
   if (!offered) return;
   // Room for the controls, the diagram and the table: most of the bottom, taller than a plot.
-  study_dock_->raise();
+  bringToFront(study_dock_);
   if (!tabifiedDockWidgets(study_dock_).contains(log_dock_))
     resizeDocks({study_dock_, log_dock_}, {3 * width() / 4, width() / 4}, Qt::Horizontal);
   resizeDocks({study_dock_}, {std::min(360, int(0.4 * height()))}, Qt::Vertical);

@@ -244,9 +244,9 @@ void MainWindow::updatePlots(const RunResult& r, int frame) {
   }
   // A run's live plots are what the user watches: their tab comes in front of the Study tab.
   if (show && raise_plots_) {
-    plot_dock_->raise();
+    bringToFront(plot_dock_);
     // A dock just shown joins its tab group only when the event loop runs: raise it again then.
-    QTimer::singleShot(0, plot_dock_, [d = plot_dock_] { d->raise(); });
+    QTimer::singleShot(0, plot_dock_, [d = plot_dock_] { bringToFront(d); });
     raise_plots_ = false;
   }
 }
