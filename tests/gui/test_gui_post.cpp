@@ -19,6 +19,7 @@
 #include <QLineEdit>
 #include <QPlainTextEdit>
 #include <QProgressBar>
+#include <QPushButton>
 #include <QRegularExpression>
 #include <QScrollBar>
 #include <QSlider>
@@ -327,6 +328,10 @@ class TestGuiPost : public QObject {
     QVERIFY(p->height() >= 200);
     QVERIFY(w.view()->height() >= 250);
     QVERIFY(w.caseTree()->height() >= 120);
+    // The study's buttons stay in sight (the inputs above them scroll).
+    auto* start = p->findChild<QPushButton*>("studyStart");
+    QVERIFY(start && !start->visibleRegion().isEmpty());
+    QVERIFY(start->mapTo(p, QPoint(0, start->height())).y() <= p->height());
     // The window is as asked: no panel's minimum makes it taller than the screen.
     QVERIFY2(w.frameGeometry().height() <= 720 && w.height() <= 720,
              qPrintable(QString("window %1 px high").arg(w.height())));

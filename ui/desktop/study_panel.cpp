@@ -78,18 +78,7 @@ StudyPanel::StudyPanel(QWidget* parent) : QWidget(parent), controller_(new Study
   auto* layout = new QHBoxLayout(this);
   layout->setContentsMargins(4, 4, 4, 4);
   auto* split = new QSplitter(Qt::Horizontal, this);
-  // The controls scroll when the panel is short: their full height would otherwise be the
-  // minimum of the dock area they share (tabbed with the plots), and the window's minimum
-  // height with it (no 1280 x 720 screen).
-  auto* controls = new QScrollArea(this);
-  controls->setObjectName("studyControls");
-  controls->setWidget(createControls());
-  controls->setWidgetResizable(true);
-  controls->setFrameShape(QFrame::NoFrame);
-  controls->setHorizontalScrollBarPolicy(Qt::ScrollBarAlwaysOff);
-  controls->setMinimumWidth(controls->widget()->sizeHint().width() +
-                            controls->verticalScrollBar()->sizeHint().width());
-  split->addWidget(controls);
+  split->addWidget(createControls());
   plot_stack_ = new QStackedWidget(this);
   auto* placeholder = new QLabel(tr("The work-precision diagram (relative error against wall "
                                     "time, log-log) appears here as each run finishes."),
@@ -170,6 +159,26 @@ QWidget* StudyPanel::createControls() {
   limit->addWidget(timeout_, 1);
   v->addLayout(limit);
   v->addWidget(createExecutorControls(box));
+  v->addStretch(1);
+
+  // The inputs scroll when the panel is short (their full height would otherwise be the
+  // minimum of the dock area they share with Plots and Log, and the window's minimum height
+  // with it: no 1280 x 720 screen); the buttons, progress and messages stay in sight below.
+  auto* column = new QWidget(this);
+  auto* cv = new QVBoxLayout(column);
+  cv->setContentsMargins(0, 0, 0, 0);
+  auto* inputs = new QScrollArea(column);
+  inputs->setObjectName("studyInputs");
+  inputs->setWidget(box);
+  inputs->setWidgetResizable(true);
+  inputs->setFrameShape(QFrame::NoFrame);
+  inputs->setHorizontalScrollBarPolicy(Qt::ScrollBarAlwaysOff);
+  cv->addWidget(inputs, 1);
+  auto* actions = new QWidget(column);
+  v = new QVBoxLayout(actions);
+  v->setContentsMargins(0, 0, 4, 0);
+  cv->addWidget(actions);
+  box = actions;
 
   auto* buttons = new QHBoxLayout;
   start_ = new QPushButton(tr("Start study"), box);
@@ -203,10 +212,9 @@ QWidget* StudyPanel::createControls() {
   message_->setStyleSheet("color: #b00020;");
   message_->hide();
   v->addWidget(message_);
-  v->addStretch(1);
-  box->setMinimumWidth(320);
-  box->setMaximumWidth(420);
-  return box;
+  column->setMinimumWidth(320 + inputs->verticalScrollBar()->sizeHint().width());
+  column->setMaximumWidth(420 + inputs->verticalScrollBar()->sizeHint().width());
+  return column;
 }
 
 QWidget* StudyPanel::createExecutorControls(QWidget* parent) {
