@@ -19,6 +19,7 @@
 #include <QLineEdit>
 #include <QPlainTextEdit>
 #include <QProgressBar>
+#include <QPushButton>
 #include <QRegularExpression>
 #include <QScrollBar>
 #include <QSlider>
@@ -303,6 +304,19 @@ class TestGuiPost : public QObject {
     QVERIFY(!t->horizontalScrollBar()->isVisible());
   }
 
+  // Item 15 on a small screen: below 1400 px the Log is a tab next to Plots and Study; a run
+  // still brings the Plots tab in front (also when its plots appear only at the end).
+  void plotsInFrontOnASmallScreen() {
+    MainWindow w;
+    QVERIFY(test::show_case_file(w, kPlate, 0.05, QSize(1300, 900)));
+    QVERIFY(run_to_end(w));
+    auto* plot_dock = child<QDockWidget>(w, "plotDock");
+    auto* log_dock = child<QDockWidget>(w, "logDock");
+    QVERIFY(w.tabifiedDockWidgets(plot_dock).contains(log_dock));
+    QVERIFY(wait_until([&] { return !plot_dock->visibleRegion().isEmpty(); }, 10000));
+    QVERIFY(log_dock->visibleRegion().isEmpty());
+  }
+
   // Item 15: at 1280 x 720 the Study panel keeps its controls usable (screenshot to look at).
   void studyPanelAt1280x720() {
     MainWindow w;
@@ -314,6 +328,13 @@ class TestGuiPost : public QObject {
     QVERIFY(p->height() >= 200);
     QVERIFY(w.view()->height() >= 250);
     QVERIFY(w.caseTree()->height() >= 120);
+    // The study's buttons stay in sight (the inputs above them scroll).
+    auto* start = p->findChild<QPushButton*>("studyStart");
+    QVERIFY(start && !start->visibleRegion().isEmpty());
+    QVERIFY(start->mapTo(p, QPoint(0, start->height())).y() <= p->height());
+    // The window is as asked: no panel's minimum makes it taller than the screen.
+    QVERIFY2(w.frameGeometry().height() <= 720 && w.height() <= 720,
+             qPrintable(QString("window %1 px high").arg(w.height())));
   }
 
   // Item 16: the manual is in the program; its sections explain every result field and the
