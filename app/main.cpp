@@ -14,8 +14,7 @@
 #include "app/commands.hpp"
 #include "core/version.hpp"
 #if SHELLSPH_HAS_GUI
-#include "ui/desktop/desktop_version.hpp"
-#include "ui/scene/scene_version.hpp"
+#include "app/ui_module.hpp"
 #endif
 
 namespace shellsph::app {
@@ -78,8 +77,12 @@ void print_version() {
   std::printf("OpenMP: up to %d threads (OMP_NUM_THREADS), waiting %s (OMP_WAIT_POLICY)\n",
               omp_get_max_threads(), wait ? wait : "default");
 #if SHELLSPH_HAS_GUI
-  std::printf("GUI and rendering: Qt %s, VTK %s\n", desktop::qt_version().c_str(),
-              scene::vtk_version().c_str());
+  // The versions come from the module (loaded here, as by `gui` and `render`).
+  std::string why;
+  if (const UiModuleApi* ui = ui_module(&why))
+    std::printf("GUI and rendering: Qt %s, VTK %s\n", ui->qt_version(), ui->vtk_version());
+  else
+    std::printf("GUI and rendering: unavailable (%s)\n", why.c_str());
 #else
   std::printf("headless build: no GUI or rendering (SHELLSPH_GUI=OFF)\n");
 #endif

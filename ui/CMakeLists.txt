@@ -7,9 +7,14 @@
 
 file(GLOB SCENE_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/scene/*.cpp)
 add_library(shellsph_scene STATIC ${SCENE_SOURCES})
+# Position-independent: linked into the GUI and rendering module libshellsph_ui.so (app/).
+set_target_properties(shellsph_scene PROPERTIES POSITION_INDEPENDENT_CODE ON)
 # OSMesa is listed ahead of VTK: libGL ahead of OSMesa gives black offscreen images.
+# The core comes with the scene for every consumer except a target that sets
+# SHELLSPH_CORE_FROM_EXECUTABLE (the module, which takes the core from the executable).
 target_link_libraries(shellsph_scene
-  PUBLIC shellsph_core shellsph::osmesa ${VTK_LIBRARIES}
+  PUBLIC "$<$<NOT:$<BOOL:$<TARGET_PROPERTY:SHELLSPH_CORE_FROM_EXECUTABLE>>>:shellsph_core>"
+         shellsph::osmesa ${VTK_LIBRARIES}
   PRIVATE shellsph_warnings)
 # DejaVu Sans (fonts-dejavu-core): VTK's built-in font draws [ ] as ( ), which breaks units.
 set(SHELLSPH_FONT_FILE /usr/share/fonts/truetype/dejavu/DejaVuSans.ttf CACHE FILEPATH
