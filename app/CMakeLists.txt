@@ -22,6 +22,10 @@ if(SHELLSPH_GUI)
   # that links them, issue 15) are in the module libshellsph_ui.so, loaded by app/ui_loader.cpp
   # only when a command draws (app/ui_module.hpp). The executable links all of the core (whole
   # archive) so that the module finds every core function it calls.
+  if(CMAKE_VERSION VERSION_LESS 3.24)
+    message(FATAL_ERROR "The GUI build needs CMake 3.24 or newer (LINK_LIBRARY:WHOLE_ARCHIVE; "
+                        "Debian 12 has 3.25), or configure with -DSHELLSPH_GUI=OFF")
+  endif()
   target_link_libraries(shellsph PRIVATE "$<LINK_LIBRARY:WHOLE_ARCHIVE,shellsph_core>"
                                          ${CMAKE_DL_LIBS})
   target_compile_definitions(shellsph PRIVATE SHELLSPH_HAS_GUI=1)

@@ -57,9 +57,14 @@ const UiModuleApi* load(std::string& why) {
       return api;
     why = file + " is not this build's GUI and rendering module";
   }
-  if (why.empty())
+  if (why.empty()) {
     why = std::string(SHELLSPH_UI_MODULE_FILE) +
-          " was not found beside the executable or in ../lib/shellsph";
+          " was not found beside the executable, in "
+          "../lib/shellsph";
+#ifdef SHELLSPH_UI_MODULE_DIR
+    why += " or in " SHELLSPH_UI_MODULE_DIR;
+#endif
+  }
   return nullptr;
 }
 
