@@ -19,8 +19,8 @@ Parts (names for --only):
   cantilever  strip under tip shear rolling up past 60 degrees (nonlinear, load stepping),
               against the inextensible elastica computed here
   methods     every static method on every static case: error, time, memory
-  startup     the process alone: `shellsph --version` (loading the libraries the executable
-              links; part of every run's CPU time below)
+  startup     the process alone: `shellsph help run` (part of every run's CPU time below), and
+              `shellsph --version`, which loads the GUI and rendering module
   threads     the explicit step on a shared machine: the shipped cap (0.2 ms of it) with 1 and 2
               threads, OpenMP waiting passively (the default of shellsph) and actively
 """
@@ -231,13 +231,17 @@ def ratio_row(lines, name, tol, ours, theirs, la):
 
 def part_startup(exe, lines):
     lines.append("### Start-up of the process\n")
-    runs = [run_child([exe, "--version"]) for _ in range(5)]
-    cpu = sorted(r[1] for r in runs)[2]
-    rss = sorted(r[3] for r in runs)[2]
-    build = "with" if "GUI and rendering" in runs[0][0] else "without"
-    lines.append(f"`shellsph --version` ({build} the GUI and rendering): {cpu:.2f} s CPU, {rss / 1e6:.0f} MB "
-                 "peak memory (median of 5): the cost of starting the process and loading the libraries "
-                 "it links, included in every whole-process CPU time below.\n")
+    def median(cmd):
+        runs = [run_child(cmd) for _ in range(5)]
+        return sorted(r[1] for r in runs)[2], sorted(r[3] for r in runs)[2], runs[0][0]
+    cpu, rss, _ = median([exe, "help", "run"])
+    vcpu, vrss, version = median([exe, "--version"])
+    build = "with" if "GUI and rendering: Qt" in version else "without"
+    lines.append(f"`shellsph help run` (a build {build} the GUI and rendering): {cpu:.2f} s CPU, {rss / 1e6:.0f} MB "
+                 "peak memory (median of 5): the cost of starting the process, included in every "
+                 "whole-process CPU time below. `shellsph --version`, which loads the GUI and rendering "
+                 f"module to print its libraries' versions (as `gui`, `render` and `run --snapshot` do): "
+                 f"{vcpu:.2f} s, {vrss / 1e6:.0f} MB.\n")
     print(lines[-1], file=sys.stderr, flush=True)
 
 
