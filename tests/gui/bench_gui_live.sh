@@ -32,8 +32,8 @@ fi
 section="$(cat <<TEXT
 ## GUI live view
 
-Measured by \`tests/gui/bench_gui_live.sh\` ($(date -u +%Y-%m-%d), $(nproc) cores, Xvfb + llvmpipe
-software OpenGL, OMP_NUM_THREADS=1): the case is run through the main window's Run action once
+Measured by \`tests/gui/bench_gui_live.sh\` (Xvfb + llvmpipe
+software OpenGL, OMP_NUM_THREADS=1; date and machine: the document's header): the case is run through the main window's Run action once
 per live-view mode (Run > Live view). Display = the GUI thread + Mesa's llvmpipe threads;
 solver = the rest of the process (the solver thread); X server = the Xvfb process the window
 draws into (display cost outside the GUI process). Each mode's CPU figures come from one run,
