@@ -61,7 +61,11 @@ void validate_lines(const Case& c, const geometry::Domain& domain) {
     identifier(line.name, p + ".name");
     require(seen.insert(line.name).second, p + ".name",
             [&] { return "'" + line.name + "' is used twice"; });
-    for (const auto& [key, point] : {std::pair{"from", line.from}, std::pair{"to", line.to}}) {
+    for (const auto& end : {std::pair{"from", line.from}, std::pair{"to", line.to}}) {
+      // Named references, not a structured binding: a lambda below captures them (C++20;
+      // clang 14, the fuzz build's compiler, refuses captured bindings).
+      const char* key = end.first;
+      const auto& point = end.second;
       for (int k = 0; k < 2; ++k) {
         const double eps = 1e-9 * std::max(1.0, std::abs(r[k].hi - r[k].lo));
         require(std::isfinite(point[k]) && point[k] >= r[k].lo - eps && point[k] <= r[k].hi + eps,
