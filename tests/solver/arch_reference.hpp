@@ -13,19 +13,17 @@
 // (displacement control, so the path runs through the limit point). The unknowns Ny(0), M(0)
 // and q are found by Newton's method on the support's conditions y(S), z(S), theta(S) (the
 // clamped reference position and angle); RK4 with 2000 steps. It shares no code with the core.
+// A reference model of path_reference.hpp (trace, first_peak, deflection_at_load).
 #include <Eigen/Dense>
 #include <cmath>
 #include <vector>
+
+#include "tests/solver/path_reference.hpp"
 
 namespace testing {
 
 struct ArchSpec {
   double radius, half_angle_deg, thickness, youngs, shear_factor;
-};
-
-struct ArchPoint {
-  double crown_deflection;  // m, downwards positive
-  double load;              // q, N/m per unit width (downwards)
 };
 
 class ArchReference {
@@ -36,7 +34,11 @@ class ArchReference {
     EI_ = a.youngs * std::pow(a.thickness, 3) / 12;
   }
 
-  // Load for a crown deflection w (downwards), continuing from the last solution.
+  // Back to the unloaded state (the next load_at starts Newton from it).
+  void restart() { x_.setZero(); }
+
+  // Load q (N/m per unit width, downwards) for a crown deflection w (downwards), continuing
+  // from the last solution.
   double load_at(double w) {
     Eigen::Vector3d x = x_;
     for (int it = 0; it < 50; ++it) {
@@ -53,30 +55,6 @@ class ArchReference {
     }
     x_ = x;
     return x[2] * scale_q();
-  }
-
-  // The path in n equal steps of crown deflection up to w_max.
-  std::vector<ArchPoint> path(double w_max, int n) {
-    std::vector<ArchPoint> out;
-    x_.setZero();
-    for (int i = 1; i <= n; ++i) {
-      const double w = w_max * i / n;
-      out.push_back({w, load_at(w)});
-    }
-    return out;
-  }
-
-  // The first maximum of q along the path (parabola through the three points around it).
-  ArchPoint limit(double w_max, int n) {
-    const std::vector<ArchPoint> p = path(w_max, n);
-    for (std::size_t i = 1; i + 1 < p.size(); ++i)
-      if (p[i].load >= p[i - 1].load && p[i].load > p[i + 1].load) {
-        const double h = p[i + 1].crown_deflection - p[i].crown_deflection;
-        const double y0 = p[i - 1].load, y1 = p[i].load, y2 = p[i + 1].load;
-        const double d = 0.5 * (y0 - y2) / (y0 - 2 * y1 + y2);
-        return {p[i].crown_deflection + d * h, y1 - 0.25 * (y0 - y2) * d};
-      }
-    return {0, 0};
   }
 
  private:

@@ -32,19 +32,19 @@
 //
 // The SPH shell's Green-Lagrange membrane and bending measures differ from Reissner's by terms
 // of the order of the strain (here below 2e-3): the two models agree to about that.
+//
+// A reference model of path_reference.hpp (trace, refined_peak, deflection_at_load): the
+// deflection is the apex's (downwards), the load the pressure (Pa, towards the centre).
 #include <Eigen/Dense>
 #include <cmath>
 #include <vector>
+
+#include "tests/solver/path_reference.hpp"
 
 namespace testing {
 
 struct NonlinearCapSpec {
   double radius, half_angle_deg, thickness, youngs, poisson, shear_factor;
-};
-
-struct NonlinearCapPoint {
-  double apex_deflection;  // m, downwards positive
-  double pressure;         // Pa, positive towards the centre of the sphere
 };
 
 class NonlinearCap {
@@ -74,9 +74,12 @@ class NonlinearCap {
     return 2 * std::pow(3 * (1 - c_.poisson * c_.poisson), 0.25) * std::sqrt(H / c_.thickness);
   }
 
+  // Back to the unloaded state (the next load_at starts Newton from it).
+  void restart() { x_.setZero(); }
+
   // Pressure for an apex deflection w (downwards), continuing from the last solution (Newton
   // from it; a step along the path should be small against the rise). NaN when Newton fails.
-  double pressure_at(double w) {
+  double load_at(double w) {
     Eigen::Vector3d x = x_;
     bool ok = false;
     for (int it = 0; it < 40; ++it) {
@@ -98,57 +101,6 @@ class NonlinearCap {
     if (!ok) return std::nan("");
     x_ = x;
     return x[2] * classical_pressure();
-  }
-
-  // The path in n equal steps of apex deflection up to w_max (from the unloaded state).
-  std::vector<NonlinearCapPoint> path(double w_max, int n) {
-    std::vector<NonlinearCapPoint> out;
-    x_.setZero();
-    for (int i = 1; i <= n; ++i) {
-      const double w = w_max * i / n;
-      out.push_back({w, pressure_at(w)});
-    }
-    return out;
-  }
-
-  // The first maximum of p along the path (parabola through the three points around it);
-  // {0, 0} when the path has none.
-  NonlinearCapPoint limit(double w_max, int n) {
-    const std::vector<NonlinearCapPoint> p = path(w_max, n);
-    for (std::size_t i = 1; i + 1 < p.size(); ++i)
-      if (p[i].pressure >= p[i - 1].pressure && p[i].pressure > p[i + 1].pressure) {
-        const double h = p[i + 1].apex_deflection - p[i].apex_deflection;
-        const double y0 = p[i - 1].pressure, y1 = p[i].pressure, y2 = p[i + 1].pressure;
-        const double d = 0.5 * (y0 - y2) / (y0 - 2 * y1 + y2);
-        return {p[i].apex_deflection + d * h, y1 - 0.25 * (y0 - y2) * d};
-      }
-    return {0, 0};
-  }
-
-  // The limit refined: a coarse path, then a fine one around its maximum (Newton continued
-  // from the coarse solution just before it).
-  NonlinearCapPoint refined_limit(double w_max, int n_coarse, int n_fine) {
-    const std::vector<NonlinearCapPoint> p = path(w_max, n_coarse);
-    std::size_t top = 0;
-    while (top + 1 < p.size() && p[top + 1].pressure >= p[top].pressure) ++top;
-    if (top == 0 || top + 1 >= p.size()) return {0, 0};
-    const double dw = w_max / n_coarse, w0 = p[top - 1].apex_deflection;
-    x_.setZero();
-    for (int i = 1; i <= n_coarse && w_max * i / n_coarse <= w0 + 1e-15; ++i)
-      pressure_at(w_max * i / n_coarse);
-    std::vector<NonlinearCapPoint> q;
-    for (int i = 0; i <= n_fine; ++i) {
-      const double w = w0 + 2 * dw * i / n_fine;
-      q.push_back({w, pressure_at(w)});
-    }
-    for (std::size_t i = 1; i + 1 < q.size(); ++i)
-      if (q[i].pressure >= q[i - 1].pressure && q[i].pressure > q[i + 1].pressure) {
-        const double h = q[i + 1].apex_deflection - q[i].apex_deflection;
-        const double y0 = q[i - 1].pressure, y1 = q[i].pressure, y2 = q[i + 1].pressure;
-        const double d = 0.5 * (y0 - y2) / (y0 - 2 * y1 + y2);
-        return {q[i].apex_deflection + d * h, y1 - 0.25 * (y0 - y2) * d};
-      }
-    return {0, 0};
   }
 
  private:

@@ -15,9 +15,12 @@
 // the path runs through the limit point. Newton's method with the exact Jacobian, sparse LU.
 // The shallow-shell theory and the exact axisymmetric shell agree as t / R and alpha go to 0
 // (the exact shell's relative corrections are of the order alpha^2 and t / R).
+// A reference model of path_reference.hpp (the limit by refined_peak), like cap_reference.hpp.
 #include <Eigen/Sparse>
 #include <cmath>
 #include <vector>
+
+#include "tests/solver/path_reference.hpp"
 
 namespace testing {
 
@@ -31,8 +34,11 @@ class ShallowCapFD {
     x_ = Eigen::VectorXd::Zero(2 * n);
   }
 
+  // Back to the unloaded state (the next load_at starts Newton from it).
+  void restart() { x_.setZero(); }
+
   // Pressure at apex deflection w (downwards), Newton from the last solution; NaN on failure.
-  double pressure_at(double w) {
+  double load_at(double w) {
     const int n = n_, m = 2 * n;
     const double h = a_ / n;
     // Unknowns: theta_1..theta_{n-1} at 0..n-2, psi_1..psi_n at n-1..2n-2, p at 2n-1.
@@ -101,29 +107,6 @@ class ShallowCapFD {
       }
     }
     return std::nan("");
-  }
-
-  // The first maximum of p along the path in nc equal steps of w up to w_max, then nf steps
-  // over the two coarse steps around it; parabola through the finest three points.
-  double limit_pressure(double w_max, int nc, int nf) {
-    x_.setZero();
-    std::vector<double> p;
-    for (int i = 1; i <= nc; ++i) p.push_back(pressure_at(w_max * i / nc));
-    std::size_t top = 0;
-    while (top + 1 < p.size() && p[top + 1] >= p[top]) ++top;
-    if (top == 0 || top + 1 >= p.size()) return 0;
-    const double dw = w_max / nc;
-    x_.setZero();
-    for (std::size_t i = 0; i < top; ++i) pressure_at(dw * (i + 1));  // back to w = top dw
-    std::vector<double> q;
-    const double w0 = dw * top;  // = w of p[top - 1]
-    for (int i = 0; i <= nf; ++i) q.push_back(pressure_at(w0 + 2 * dw * i / nf));
-    for (std::size_t i = 1; i + 1 < q.size(); ++i)
-      if (q[i] >= q[i - 1] && q[i] > q[i + 1]) {
-        const double d = 0.5 * (q[i - 1] - q[i + 1]) / (q[i - 1] - 2 * q[i] + q[i + 1]);
-        return q[i] - 0.25 * (q[i - 1] - q[i + 1]) * d;
-      }
-    return 0;
   }
 
  private:

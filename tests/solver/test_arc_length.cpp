@@ -79,14 +79,8 @@ testing::ArchSpec spec() {
 double far_deflection(double q) {
   const double H = kRadius * (1 - std::cos(kHalfAngle * M_PI / 180));
   testing::ArchReference ref(spec());
-  ref.path(1.25 * H, 50);
-  double lo = 1.25 * H, hi = lo;
-  while (ref.load_at(hi) < q) lo = hi, hi += 0.01 * H;
-  for (int it = 0; it < 40; ++it) {
-    const double mid = 0.5 * (lo + hi);
-    (ref.load_at(mid) > q ? hi : lo) = mid;
-  }
-  return 0.5 * (lo + hi);
+  testing::trace(ref, 1.25 * H, 50);
+  return testing::deflection_at_load(ref, 1.25 * H, 0.01 * H, q);
 }
 
 }  // namespace
@@ -97,12 +91,12 @@ class ArcLengthTest : public QObject {
   void initTestCase() {
     const double H = kRadius * (1 - std::cos(kHalfAngle * M_PI / 180));
     testing::ArchReference ref(spec());
-    limit_ = ref.limit(1.5 * H, 60);
+    limit_ = testing::first_peak(testing::trace(ref, 1.5 * H, 60));
     far_ = far_deflection(kLoad);
     qInfo(
         "reference: limit load %.2f N/m^2 at crown deflection %.5f m (w/H %.3f); "
         "deflection %.5f m (w/H %.3f) at %.0f N/m^2 beyond the snap",
-        limit_.load, limit_.crown_deflection, limit_.crown_deflection / H, far_, far_ / H, kLoad);
+        limit_.load, limit_.deflection, limit_.deflection / H, far_, far_ / H, kLoad);
     QVERIFY(limit_.load > 0.6 * kLoad && limit_.load < 0.95 * kLoad);
   }
 
@@ -132,14 +126,9 @@ class ArcLengthTest : public QObject {
     for (std::size_t i = top; i < load.size(); ++i) lowest = std::min(lowest, load[i]);
     QVERIFY2(lowest < 0.6 * load[top], qPrintable(QString("lowest %1").arg(lowest)));
     // Limit load refined by a parabola through the three points around the maximum.
-    double q_limit = load[top];
-    if (top > 0) {
-      const double x0 = w[top - 1], x1 = w[top], x2 = w[top + 1];
-      const double d01 = (load[top] - load[top - 1]) / (x1 - x0);
-      const double d12 = (load[top + 1] - load[top]) / (x2 - x1);
-      const double c2 = (d12 - d01) / (x2 - x0), slope = d01 + c2 * (x1 - x0);
-      if (c2 < 0) q_limit = load[top] - slope * slope / (4 * c2);
-    }
+    const double q_limit = testing::parabola_peak({w[top - 1], load[top - 1]}, {w[top], load[top]},
+                                                  {w[top + 1], load[top + 1]})
+                               .load;
     const double e_limit = q_limit / limit_.load - 1;
     const double e_far = w.back() / far_ - 1;
     qInfo(
@@ -204,7 +193,7 @@ class ArcLengthTest : public QObject {
   }
 
  private:
-  testing::ArchPoint limit_{};
+  testing::PathPoint limit_{};
   double far_ = 0;
 };
 

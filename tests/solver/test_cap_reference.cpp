@@ -42,6 +42,21 @@ double rise(double R, double alpha_deg) {
   return R * (1 - std::cos(alpha_deg * M_PI / 180));
 }
 
+// The limit pressure of one cap by both computations (each refined the same way).
+struct Limits {
+  double exact, shallow;  // Pa
+  double classical;       // the complete sphere's buckling pressure, Pa
+  double lambda;
+};
+Limits limits(double R, double alpha_deg, double t) {
+  testing::NonlinearCap exact({R, alpha_deg, t, kE, kNu, kK});
+  testing::ShallowCapFD shallow(R, alpha_deg, t, kE, kNu, 400);
+  const double H = rise(R, alpha_deg);
+  return {testing::refined_peak(exact, H, 50, 20).load,
+          testing::refined_peak(shallow, H, 50, 20).load, exact.classical_pressure(),
+          exact.lambda()};
+}
+
 }  // namespace
 
 class CapReferenceTest : public QObject {
@@ -51,7 +66,7 @@ class CapReferenceTest : public QObject {
     const double R = 1, alpha = 10, t = 0.005;
     testing::NonlinearCap cap({R, alpha, t, kE, kNu, kK});
     const double w1 = 1e-5 * t, w2 = 2e-5 * t;
-    const double s1 = w1 / cap.pressure_at(w1), s2 = w2 / cap.pressure_at(w2);
+    const double s1 = w1 / cap.load_at(w1), s2 = w2 / cap.load_at(w2);
     const double slope = 2 * s1 - s2;  // compliance at zero load, m / Pa
     const double linear = -testing::cap_apex_deflection({R, alpha, t, kE, kNu, kK, 1.0, true}, 800);
     qInfo("apex compliance: nonlinear shell at zero %.9e, linear shell %.9e m/Pa (%+.2e)", slope,
@@ -63,8 +78,8 @@ class CapReferenceTest : public QObject {
   void converged() {
     const double R = 1, alpha = 10, t = 0.005;
     testing::NonlinearCap a({R, alpha, t, kE, kNu, kK}, 1000), b({R, alpha, t, kE, kNu, kK}, 2000);
-    const double pa = a.refined_limit(rise(R, alpha), 50, 20).pressure;
-    const double pb = b.refined_limit(rise(R, alpha), 50, 20).pressure;
+    const double pa = testing::refined_peak(a, rise(R, alpha), 50, 20).load;
+    const double pb = testing::refined_peak(b, rise(R, alpha), 50, 20).load;
     qInfo("limit pressure with 1000 / 2000 steps: %.9e / %.9e Pa (%+.2e)", pa, pb, pa / pb - 1);
     QVERIFY(pa > 0);
     QVERIFY2(std::abs(pa / pb - 1) < 1e-7, qPrintable(QString::number(pa / pb - 1)));
@@ -78,18 +93,16 @@ class CapReferenceTest : public QObject {
   }
   void limitAgainstShallowShellTheory() {
     QFETCH(double, lambda);
-    const double R = 1, alpha = 1, t = thickness_for(lambda, R, alpha);
-    testing::NonlinearCap exact({R, alpha, t, kE, kNu, kK});
-    testing::ShallowCapFD shallow(R, alpha, t, kE, kNu, 400);
-    const double H = rise(R, alpha), pc = exact.classical_pressure();
-    const double pe = exact.refined_limit(H, 50, 20).pressure,
-                 ps = shallow.limit_pressure(H, 50, 20);
+    const double R = 1, alpha = 1;
+    const Limits p = limits(R, alpha, thickness_for(lambda, R, alpha));
     qInfo(
         "lambda %.3f (R/t %.0f): limit p / p_classical exact shell %.6f, shallow shell %.6f "
         "(%+.2e)",
-        exact.lambda(), R / t, pe / pc, ps / pc, pe / ps - 1);
-    QVERIFY(pe > 0 && ps > 0);
-    QVERIFY2(std::abs(pe / ps - 1) < 3e-4, qPrintable(QString::number(pe / ps - 1)));
+        p.lambda, R / thickness_for(lambda, R, alpha), p.exact / p.classical,
+        p.shallow / p.classical, p.exact / p.shallow - 1);
+    QVERIFY(p.exact > 0 && p.shallow > 0);
+    QVERIFY2(std::abs(p.exact / p.shallow - 1) < 3e-4,
+             qPrintable(QString::number(p.exact / p.shallow - 1)));
   }
 
   // Below lambda of about 3.2 a clamped cap has no limit point: both paths rise monotonically
@@ -100,32 +113,27 @@ class CapReferenceTest : public QObject {
     testing::ShallowCapFD shallow(R, alpha, t, kE, kNu, 200);
     const double H = rise(R, alpha);
     double last_e = 0, last_s = 0;
-    for (const testing::NonlinearCapPoint& q : exact.path(2 * H, 60)) {
-      const double ps = shallow.pressure_at(q.apex_deflection);
-      QVERIFY2(
-          std::isfinite(q.pressure) && q.pressure > last_e,
-          qPrintable(QString("exact shell at w %1: %2").arg(q.apex_deflection).arg(q.pressure)));
+    for (const testing::PathPoint& q : testing::trace(exact, 2 * H, 60)) {
+      const double ps = shallow.load_at(q.deflection);
+      QVERIFY2(std::isfinite(q.load) && q.load > last_e,
+               qPrintable(QString("exact shell at w %1: %2").arg(q.deflection).arg(q.load)));
       QVERIFY2(std::isfinite(ps) && ps > last_s,
-               qPrintable(QString("shallow shell at w %1: %2").arg(q.apex_deflection).arg(ps)));
-      last_e = q.pressure, last_s = ps;
+               qPrintable(QString("shallow shell at w %1: %2").arg(q.deflection).arg(ps)));
+      last_e = q.load, last_s = ps;
     }
   }
 
   // The cap of test_cap_snap: the shallow theory's error on it (measured, not checked).
   void testCapAgainstShallowShellTheory() {
-    const double R = 1, alpha = 10, t = 0.005;
-    testing::NonlinearCap exact({R, alpha, t, kE, kNu, kK});
-    testing::ShallowCapFD shallow(R, alpha, t, kE, kNu, 400);
-    const double H = rise(R, alpha), pc = exact.classical_pressure();
-    const double pe = exact.refined_limit(H, 50, 20).pressure,
-                 ps = shallow.limit_pressure(H, 50, 20);
+    const Limits p = limits(1, 10, 0.005);
     qInfo(
         "test cap (lambda %.3f): limit %.1f Pa = %.5f p_classical (exact shell), shallow "
         "shell %.5f (%+.2f %%)",
-        exact.lambda(), pe, pe / pc, ps / pc, 100 * (ps / pe - 1));
-    testing_rows::print_row("cap reference: test cap, shallow shell vs exact shell [Pa]", {}, ps,
-                            pe, 0);
-    QVERIFY(pe > 0 && ps > 0);
+        p.lambda, p.exact, p.exact / p.classical, p.shallow / p.classical,
+        100 * (p.shallow / p.exact - 1));
+    testing_rows::print_row("cap reference: test cap, shallow shell vs exact shell [Pa]", {},
+                            p.shallow, p.exact, 0);
+    QVERIFY(p.exact > 0 && p.shallow > 0);
   }
 };
 

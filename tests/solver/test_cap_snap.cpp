@@ -91,14 +91,8 @@ int apex_particle(const Setup& s) {
 double far_deflection(double q) {
   testing::NonlinearCap ref(spec());
   const double H = rise();
-  ref.path(1.3 * H, 65);
-  double lo = 1.3 * H, hi = lo;
-  while (ref.pressure_at(hi) < q) lo = hi, hi += 0.01 * H;
-  for (int it = 0; it < 40; ++it) {
-    const double mid = 0.5 * (lo + hi);
-    (ref.pressure_at(mid) > q ? hi : lo) = mid;
-  }
-  return 0.5 * (lo + hi);
+  testing::trace(ref, 1.3 * H, 65);
+  return testing::deflection_at_load(ref, 1.3 * H, 0.01 * H, q);
 }
 
 }  // namespace
@@ -108,15 +102,14 @@ class CapSnapTest : public QObject {
  private slots:
   void initTestCase() {
     testing::NonlinearCap ref(spec());
-    limit_ = ref.refined_limit(1.0 * rise(), 50, 20);
+    limit_ = testing::refined_peak(ref, 1.0 * rise(), 50, 20);
     far_ = far_deflection(kLoad);
     qInfo(
         "reference: lambda %.3f, limit pressure %.1f Pa = %.4f p_classical at apex deflection "
         "%.4f mm (w/H %.3f); apex deflection %.4f mm (w/H %.3f) at %.0f Pa beyond the snap",
-        ref.lambda(), limit_.pressure, limit_.pressure / ref.classical_pressure(),
-        1e3 * limit_.apex_deflection, limit_.apex_deflection / rise(), 1e3 * far_, far_ / rise(),
-        kLoad);
-    QVERIFY(limit_.pressure > 0.8 * kLoad && limit_.pressure < kLoad);
+        ref.lambda(), limit_.load, limit_.load / ref.classical_pressure(), 1e3 * limit_.deflection,
+        limit_.deflection / rise(), 1e3 * far_, far_ / rise(), kLoad);
+    QVERIFY(limit_.load > 0.8 * kLoad && limit_.load < kLoad);
   }
 
   void snapThrough_data() {
@@ -198,7 +191,7 @@ class CapSnapTest : public QObject {
               out += QString("(%1, %2) ").arg(1e3 * w[i], 0, 'f', 4).arg(load[i], 0, 'f', 1);
             return out;
           }()));
-    const double e_limit = q_limit / limit_.pressure - 1;
+    const double e_limit = q_limit / limit_.load - 1;
     const double e_far = w.back() / far_ - 1;
     double worst_asym = 0;
     for (std::size_t i = 0; i < asym.size(); ++i)
@@ -208,15 +201,15 @@ class CapSnapTest : public QObject {
         "%.4f); apex deflection at the end %.4f mm (reference %.4f, %+.3f %%); asymmetry at the "
         "limit %.2e of the apex deflection, largest on the path %.2e; %d increments, %d "
         "iterations, %d cut back",
-        P.size(), q_limit, limit_.pressure, 100 * e_limit, 1e3 * w[top],
-        1e3 * limit_.apex_deflection, 1e3 * w.back(), 1e3 * far_, 100 * e_far,
-        std::abs(asym[top]) / w[top], worst_asym, rep.increments, rep.iterations, rep.cutbacks);
+        P.size(), q_limit, limit_.load, 100 * e_limit, 1e3 * w[top], 1e3 * limit_.deflection,
+        1e3 * w.back(), 1e3 * far_, 100 * e_far, std::abs(asym[top]) / w[top], worst_asym,
+        rep.increments, rep.iterations, rep.cutbacks);
     RunStats st;
     st.particles = P.size();
     st.stress_points = s.kernel->tables().weight.size();
     st.steps = rep.iterations;
     const std::string name = kind == int(Solver::ArcLength::Riks) ? "riks" : "crisfield";
-    testing_rows::print_row("cap " + name + ": limit pressure [Pa]", st, q_limit, limit_.pressure,
+    testing_rows::print_row("cap " + name + ": limit pressure [Pa]", st, q_limit, limit_.load,
                             0.02);
     testing_rows::print_row("cap " + name + ": apex deflection beyond the snap [m]", st, w.back(),
                             far_, 0.02);
@@ -241,12 +234,12 @@ class CapSnapTest : public QObject {
     const Solver::ImplicitReport rep = solver.solve_implicit(10, kTol, 6, nullptr);
     QVERIFY(!rep.converged);
     QVERIFY2(rep.message.find("limit point") != std::string::npos, rep.message.c_str());
-    QVERIFY2(solver.load_scale() * kLoad < limit_.pressure * 1.02,
+    QVERIFY2(solver.load_scale() * kLoad < limit_.load * 1.02,
              qPrintable(QString::number(solver.load_scale() * kLoad)));
   }
 
  private:
-  testing::NonlinearCapPoint limit_{};
+  testing::PathPoint limit_{};
   double far_ = 0;
 };
 
