@@ -1,19 +1,18 @@
 #include "core/analysis/stability.hpp"
 
 #include <Eigen/Dense>
-#include <Eigen/Sparse>
 #include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <sstream>
 
 #include "core/shell/rotation.hpp"
+#include "core/solve/assembly.hpp"
+#include "core/solve/elimination.hpp"
 #include "core/simulation/solver.hpp"
 
 namespace shellsph::analysis {
 namespace {
-
-using SpMat = Eigen::SparseMatrix<double>;
 
 std::string fmt(double v, int prec = 3) {
   std::ostringstream s;
@@ -23,13 +22,29 @@ std::string fmt(double v, int prec = 3) {
 }
 
 // The scaled problem at one state: the solver's linearisation (its dofs, support rows and
-// exact tangent, the same Newton factorises) and K assembled on the dofs with the rotations
-// scaled by the spacing h (S = diag(1, 1/h): K_h = S K S in N/m), for the Rayleigh quotients.
+// exact tangent, the same Newton factorises) and K assembled on the dofs (upper triangle, by the
+// solver's own assembler: no constraint eliminated, in parallel, without a list of every
+// contribution) with the rotations scaled by the spacing h (S = diag(1, 1/h): K_h = S K S in
+// N/m), for the Rayleigh quotients.
 struct Problem {
   Solver::Linearisation lin;
   int ndof = 0;
-  SpMat K;                // symmetric, rotations scaled by h (N/m)
+  solve::UpperCsc K;      // K on the full dofs, unscaled
   Eigen::VectorXd scale;  // S: 1 on translations, 1/h on rotations
+
+  // K_h X = S K S X (K symmetric, its upper triangle stored).
+  Eigen::MatrixXd times(const Eigen::MatrixXd& X) const {
+    const Eigen::MatrixXd SX = scale.asDiagonal() * X;
+    Eigen::MatrixXd Y = Eigen::MatrixXd::Zero(X.rows(), X.cols());
+    for (int j = 0; j < K.n; ++j)
+      for (int k = K.colptr[j]; k < K.colptr[j + 1]; ++k) {
+        const int i = K.row[k];
+        const double v = K.value[k];
+        Y.row(i) += v * SX.row(j);
+        if (i != j) Y.row(j) += v * SX.row(i);
+      }
+    return scale.asDiagonal() * Y;
+  }
 };
 
 Problem problem_at(const Solver& solver, bool reference) {
@@ -42,22 +57,12 @@ Problem problem_at(const Solver& solver, bool reference) {
   pr.scale = Eigen::VectorXd::Ones(pr.ndof);
   for (std::size_t a = 0; a < n; ++a)
     for (int d = first[a] + 3; d < first[a + 1]; ++d) pr.scale[d] = 1.0 / h;
-  std::vector<Eigen::Triplet<double>> trip;
-  std::vector<int> dofs;
-  Eigen::MatrixXd k;
+  solve::Elimination none;  // no rows: every dof its own master
+  none.build(first, solve::ConstraintRows{}, nullptr);
   const NeighbourList& E = *pr.lin.elements;
-  for (std::size_t e = 0; e + 1 < E.offset.size(); ++e) {
-    pr.lin.local(static_cast<int>(e), k);
-    dofs.clear();
-    for (int q = E.offset[e]; q < E.offset[e + 1]; ++q)
-      for (int d = first[E.index[q]]; d < first[E.index[q] + 1]; ++d) dofs.push_back(d);
-    for (std::size_t i = 0; i < dofs.size(); ++i)
-      for (std::size_t j = 0; j < dofs.size(); ++j)
-        if (k(i, j) != 0)
-          trip.emplace_back(dofs[i], dofs[j], pr.scale[dofs[i]] * k(i, j) * pr.scale[dofs[j]]);
-  }
-  pr.K.resize(pr.ndof, pr.ndof);
-  pr.K.setFromTriplets(trip.begin(), trip.end());
+  solve::Assembler assembler(E.offset, E.index, first);
+  assembler.set_elimination(none);
+  pr.K = assembler.assemble(pr.lin.local);
   return pr;
 }
 
@@ -113,7 +118,7 @@ Eigenpairs nearest_zero(const Solver& solver, const Problem& pr, int modes, int 
     for (int j = 0; j < p; ++j) Y.col(j) = solve(X.col(j));
     const Eigen::HouseholderQR<Eigen::MatrixXd> qr(Y);
     const Eigen::MatrixXd Q = qr.householderQ() * Eigen::MatrixXd::Identity(n, p);
-    const Eigen::MatrixXd H = Q.transpose() * (pr.K * Q);
+    const Eigen::MatrixXd H = Q.transpose() * pr.times(Q);
     const Eigen::SelfAdjointEigenSolver<Eigen::MatrixXd> es(0.5 * (H + H.transpose()));
     // order by distance from zero (what inverse iteration converges to first), then report
     std::vector<int> order(p);
