@@ -41,18 +41,7 @@ class ArchReference {
   // from the last solution.
   double load_at(double w) {
     Eigen::Vector3d x = x_;
-    for (int it = 0; it < 50; ++it) {
-      const Eigen::Vector3d f = mismatch(w, x);
-      if (f.norm() < 1e-13 * a_.radius) break;
-      Eigen::Matrix3d J;
-      for (int k = 0; k < 3; ++k) {
-        Eigen::Vector3d xp = x;
-        const double h = 1e-7 * (1 + std::abs(x[k]));
-        xp[k] += h;
-        J.col(k) = (mismatch(w, xp) - f) / h;
-      }
-      x -= J.fullPivLu().solve(f);
-    }
+    shoot([&](const Eigen::Vector3d& y) { return mismatch(w, y); }, x, 1e-13 * a_.radius, 50);
     x_ = x;
     return x[2] * scale_q();
   }

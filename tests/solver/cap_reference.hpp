@@ -81,24 +81,8 @@ class NonlinearCap {
   // from it; a step along the path should be small against the rise). NaN when Newton fails.
   double load_at(double w) {
     Eigen::Vector3d x = x_;
-    bool ok = false;
-    for (int it = 0; it < 40; ++it) {
-      const Eigen::Vector3d f = mismatch(w, x);
-      if (!f.allFinite()) break;
-      if (f.norm() < 1e-12) {
-        ok = true;
-        break;
-      }
-      Eigen::Matrix3d J;
-      for (int k = 0; k < 3; ++k) {
-        Eigen::Vector3d xp = x;
-        const double h = 1e-7 * (1 + std::abs(x[k]));
-        xp[k] += h;
-        J.col(k) = (mismatch(w, xp) - f) / h;
-      }
-      x -= J.fullPivLu().solve(f);
-    }
-    if (!ok) return std::nan("");
+    if (!shoot([&](const Eigen::Vector3d& y) { return mismatch(w, y); }, x, 1e-12, 40))
+      return std::nan("");
     x_ = x;
     return x[2] * classical_pressure();
   }

@@ -4,10 +4,13 @@
 // of a reference under displacement control, locating its first maximum (the limit point) and
 // continuing it beyond the snap to a given load.
 //
+// And the Newton iteration the shooting references share (shoot).
+//
 // A reference model is anything with
 //   restart()       back to the unloaded state,
 //   load_at(w)      the load at the prescribed deflection w, Newton's method continued from the
 //                   last solution (so called with w growing in steps small against the rise).
+#include <Eigen/Dense>
 #include <cmath>
 #include <cstddef>
 #include <vector>
@@ -18,6 +21,28 @@ struct PathPoint {
   double deflection;  // the prescribed (control) deflection, m, in the load's direction
   double load;        // the load that holds it
 };
+
+// Newton's method on a shooting problem of three unknowns x (the free initial values and the
+// load, scaled to order one) with a forward-difference Jacobian (steps 1e-7 (1 + |x_k|)): at
+// most `iterations` Newton steps, until |mismatch(x)| < tol. False when it did not converge or
+// the mismatch stopped being finite; x is left at the last iterate.
+template <class Mismatch>
+bool shoot(const Mismatch& mismatch, Eigen::Vector3d& x, double tol, int iterations) {
+  for (int it = 0; it < iterations; ++it) {
+    const Eigen::Vector3d f = mismatch(x);
+    if (!f.allFinite()) return false;
+    if (f.norm() < tol) return true;
+    Eigen::Matrix3d J;
+    for (int k = 0; k < 3; ++k) {
+      Eigen::Vector3d xp = x;
+      const double h = 1e-7 * (1 + std::abs(x[k]));
+      xp[k] += h;
+      J.col(k) = (mismatch(xp) - f) / h;
+    }
+    x -= J.fullPivLu().solve(f);
+  }
+  return mismatch(x).norm() < tol;
+}
 
 // The vertex of the parabola through three points of a path (any spacing in deflection); the
 // middle point when the three are not concave.

@@ -22,6 +22,7 @@
 #include "core/simulation/simulation.hpp"
 #include "core/simulation/solver.hpp"
 #include "tests/solver/arch_reference.hpp"
+#include "tests/solver/snap_checks.hpp"
 #include "tests/support/result_row.hpp"
 
 using namespace shellsph;
@@ -119,12 +120,9 @@ class ArcLengthTest : public QObject {
     QVERIFY2(rep.converged, rep.message.c_str());
     QCOMPARE(load.back(), kLoad);
     // The limit point: the first maximum of the load along the path.
-    std::size_t top = 0;
-    while (top + 1 < load.size() && load[top + 1] >= load[top]) ++top;
-    QVERIFY2(top + 1 < load.size() && top > 0, "no fall of the load along the path");
-    double lowest = load[top];
-    for (std::size_t i = top; i < load.size(); ++i) lowest = std::min(lowest, load[i]);
-    QVERIFY2(lowest < 0.6 * load[top], qPrintable(QString("lowest %1").arg(lowest)));
+    const QString fall = testing::passes_the_limit(load, 0.6);
+    QVERIFY2(fall.isEmpty(), qPrintable(fall));
+    const std::size_t top = testing::first_top(load);
     // Limit load refined by a parabola through the three points around the maximum.
     const double q_limit = testing::parabola_peak({w[top - 1], load[top - 1]}, {w[top], load[top]},
                                                   {w[top + 1], load[top + 1]})
@@ -147,10 +145,7 @@ class ArcLengthTest : public QObject {
                             far_, 0.01);
     QVERIFY2(std::abs(e_limit) < 0.01, qPrintable(QString("limit load error %1").arg(e_limit)));
     QVERIFY2(std::abs(e_far) < 0.01, qPrintable(QString("deflection error %1").arg(e_far)));
-    bool negative = false;
-    for (const std::string& n : rep.notes)
-      negative = negative || n.find("negative") != std::string::npos;
-    QVERIFY2(negative, "no negative pivot on the unstable branch");
+    QVERIFY2(testing::most_negative_pivots(rep) > 0, "no negative pivot on the unstable branch");
   }
 
   // The path through the limit point (indefinite tangents factorised L D L^T included) is the
@@ -168,10 +163,8 @@ class ArcLengthTest : public QObject {
       states.emplace_back();
       for (std::size_t a = 0; a < s.disc.model.particles.size(); ++a)
         states.back().push_back(solver.displacement(static_cast<int>(a)));
-      bool negative = false;
-      for (const std::string& n : rep.notes)
-        negative = negative || n.find("negative") != std::string::npos;
-      QVERIFY2(negative, "the 20 increments should pass the limit point");
+      QVERIFY2(testing::most_negative_pivots(rep) > 0,
+               "the 20 increments should pass the limit point");
     }
     omp_set_num_threads(1);
     QCOMPARE(paths[0].size(), paths[1].size());
@@ -182,14 +175,9 @@ class ArcLengthTest : public QObject {
 
   // Load control cannot pass the limit point: it stops below it and says why.
   void loadControlStopsAtTheLimit() {
-    Setup s = prepare(arch());
-    Solver solver(s);
-    const Solver::ImplicitReport rep =
-        solver.solve_implicit(10, kTol, 6, nullptr);  // 6 iterations: cut back sooner
-    QVERIFY(!rep.converged);
-    QVERIFY2(rep.message.find("limit point") != std::string::npos, rep.message.c_str());
-    QVERIFY2(solver.load_scale() * kLoad < limit_.load * 1.01,
-             qPrintable(QString::number(solver.load_scale() * kLoad)));
+    const QString msg =
+        testing::load_control_stops_at_the_limit(arch(), kTol, kLoad, limit_.load, 1.01);
+    QVERIFY2(msg.isEmpty(), qPrintable(msg));
   }
 
  private:

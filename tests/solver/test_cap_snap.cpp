@@ -34,6 +34,7 @@
 #include "core/simulation/simulation.hpp"
 #include "core/simulation/solver.hpp"
 #include "tests/solver/cap_reference.hpp"
+#include "tests/solver/snap_checks.hpp"
 #include "tests/support/result_row.hpp"
 
 using namespace shellsph;
@@ -160,12 +161,9 @@ class CapSnapTest : public QObject {
     for (const std::string& n : rep.notes) qInfo("%s", n.c_str());
     QVERIFY2(rep.converged, rep.message.c_str());
     QCOMPARE(load.back(), kLoad);
-    std::size_t top = 0;
-    while (top + 1 < load.size() && load[top + 1] >= load[top]) ++top;
-    QVERIFY2(top + 1 < load.size() && top > 0, "no fall of the load along the path");
-    double lowest = load[top];
-    for (std::size_t i = top; i < load.size(); ++i) lowest = std::min(lowest, load[i]);
-    QVERIFY2(lowest < 0.8 * load[top], qPrintable(QString("lowest %1").arg(lowest)));
+    const QString fall = testing::passes_the_limit(load, 0.8);
+    QVERIFY2(fall.isEmpty(), qPrintable(fall));
+    const std::size_t top = testing::first_top(load);
     // The limit between the increments: the cubic through the top, its two neighbours and the
     // next point on the side of the higher neighbour (in the apex deflection), maximised over
     // the two intervals around the top. Tried on the reference's own path sampled as this path
@@ -219,23 +217,15 @@ class CapSnapTest : public QObject {
              qPrintable(QString("asymmetry %1 of the apex deflection").arg(asym[top] / w[top])));
     // Negative pivots: one on the unstable branch (the axisymmetric snap mode), never more (a
     // bifurcation into an n = 2 or 4 mode on the way would add one).
-    int most = 0;
-    for (const std::string& n : rep.notes) {
-      const std::size_t k = n.find("tangent with ");
-      if (k != std::string::npos) most = std::max(most, std::atoi(n.c_str() + k + 13));
-    }
+    const int most = testing::most_negative_pivots(rep);
     QVERIFY2(most == 1, qPrintable(QString("largest count of negative pivots %1").arg(most)));
   }
 
   // Load control cannot pass the limit point: it stops below it and says why.
   void loadControlStopsAtTheLimit() {
-    Setup s = prepare(cap());
-    Solver solver(s);
-    const Solver::ImplicitReport rep = solver.solve_implicit(10, kTol, 6, nullptr);
-    QVERIFY(!rep.converged);
-    QVERIFY2(rep.message.find("limit point") != std::string::npos, rep.message.c_str());
-    QVERIFY2(solver.load_scale() * kLoad < limit_.load * 1.02,
-             qPrintable(QString::number(solver.load_scale() * kLoad)));
+    const QString msg =
+        testing::load_control_stops_at_the_limit(cap(), kTol, kLoad, limit_.load, 1.02);
+    QVERIFY2(msg.isEmpty(), qPrintable(msg));
   }
 
  private:
