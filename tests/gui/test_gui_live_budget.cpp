@@ -1,6 +1,7 @@
-// The live-view budget (ui/desktop/live_budget.hpp) with given CPU figures: a frame is allowed
-// only while the display's CPU since the run started, plus what a frame was measured to cost,
-// is within 10 % of the solver's and the mode's interval has passed; Off never, Unlimited
+// The live-view budget (ui/desktop/live_budget.hpp) with given CPU figures (no clock): a frame
+// is allowed only while the display's CPU since the run started, plus what a frame was measured
+// to cost (the first frame of a run: its own estimate), is within the fraction of the solver's,
+// the mode's interval has passed and the run is not about to end; Off never, Unlimited
 // whenever the interval has passed. And the CPU split of this process is sane (display = this
 // thread; a busy second thread is solver).
 #include <QTest>
@@ -75,6 +76,50 @@ class TestLiveBudget : public QObject {
     QVERIFY(b.allowStatus({0.5, 8.5}, 4.5));   // 0.5 + 0.05 + 0.3 <= 0.85
     b.setMode(LiveMode::Off);                  // no frames to leave room for
     QVERIFY(b.allowStatus({0.5, 6.0}, 4.5));
+  }
+
+  // A run's first frame is budgeted at its own estimate: the prior the window gives until a
+  // first frame was measured, then that measurement, in the next run too. A run too short to
+  // earn it shows no frame (the short roof: 0.3 s first frame, 3.4 s of solver CPU, 9 %).
+  void firstFrameHasItsOwnEstimate() {
+    LiveBudget b(0.09);
+    b.setFirstFramePrior(0.3);
+    b.start({0, 0}, 0);
+    b.measure({0.02, 0.5});  // the run's start: 20 ms, later frames assumed as cheap
+    QCOMPARE(b.nextFrameCost(), 0.3);
+    QVERIFY(!b.allow({0.02, 3.0}, 0.5));  // 0.02 + 0.3 > 0.09 * 3.0 = 0.27
+    QVERIFY(!b.allow({0.05, 3.4}, 3.6));  // the short roof's end: 0.35 > 0.306
+    QVERIFY(b.allow({0.05, 4.0}, 4.0));   // 0.35 <= 0.36
+    b.shown(4.0, {0.05, 4.0});
+    b.measure({0.30, 4.1});  // the first frame cost 0.25 s: it stands for the next
+    QVERIFY(std::abs(b.nextFrameCost() - 0.25) < 1e-12);
+    b.shown(8.0, {0.30, 8.0});
+    b.measure({0.36, 8.1});  // a later frame: 0.06 s
+    QVERIFY(std::abs(b.nextFrameCost() - 0.06) < 1e-12);
+    // The next run: its first frame is expected to cost what the last run's first did.
+    b.start({1, 10}, 20);
+    b.measure({1, 10});
+    QVERIFY(std::abs(b.nextFrameCost() - 0.25) < 1e-12);
+    QVERIFY(!b.allow({1.0, 12.7}, 21));  // 0.25 > 0.09 * 2.7 = 0.243
+    QVERIFY(b.allow({1.0, 12.8}, 21));   // 0.25 <= 0.252
+    // Without a prior the start's repaint stands for it (the budget as before).
+    LiveBudget c(0.09);
+    c.start({0, 0}, 0);
+    c.measure({0.01, 0.1});
+    QVERIFY(std::abs(c.nextFrameCost() - 0.01) < 1e-12);
+  }
+
+  // Within a second of the predicted end no frame is shown: the result is drawn then anyway.
+  // Unknown (negative) remaining time: the budget alone decides; Unlimited shows it.
+  void noFrameJustBeforeTheEnd() {
+    LiveBudget b;
+    b.start({0, 0}, 0);
+    b.measure({0, 0});
+    QVERIFY(!b.allow({0, 10}, 5, 0.9));
+    QVERIFY(b.allow({0, 10}, 5, 1.0));
+    QVERIFY(b.allow({0, 10}, 5, -1));
+    b.setMode(LiveMode::Unlimited);
+    QVERIFY(b.allow({0, 10}, 5, 0.1));
   }
 
   void modes() {

@@ -81,6 +81,8 @@ void LiveBudget::start(const CpuSplit& cpu, double wall) {
   // The first check measures the repaint of the run's start (controls disabled, status set).
   last_ = Last::Start;
   display_at_last_ = cpu.display;
+  frames_ = 0;
+  measuring_first_ = false;
 }
 
 void LiveBudget::measure(const CpuSplit& cpu) {
@@ -93,7 +95,9 @@ void LiveBudget::measure(const CpuSplit& cpu) {
       if (status_cost_ < 0) status_cost_ = cost;
       break;
     case Last::Frame:
-      frame_cost_ = cost;
+      frame_cost_ = cost;  // the first frame's stands for the next until that is measured
+      if (measuring_first_) first_frame_cost_ = cost;
+      measuring_first_ = false;
       break;
     case Last::Status:
       status_cost_ = cost;
@@ -140,6 +144,7 @@ void LiveBudget::statusShown(double wall, const CpuSplit& cpu) {
 
 void LiveBudget::shown(double wall, const CpuSplit& cpu) {
   last_shown_ = wall;
+  measuring_first_ = frames_++ == 0;
   last_ = Last::Frame;
   display_at_last_ = cpu.display;
 }
@@ -163,12 +168,20 @@ double LiveBudget::minInterval() const {
   return std::numeric_limits<double>::infinity();
 }
 
-bool LiveBudget::allow(const CpuSplit& cpu, double wall) {
+double LiveBudget::nextFrameCost() const {
+  if (frames_ > 0) return frame_cost_;
+  if (first_frame_cost_ >= 0) return first_frame_cost_;
+  return std::max(frame_cost_, first_frame_prior_);
+}
+
+bool LiveBudget::allow(const CpuSplit& cpu, double wall, double remaining) {
   if (mode_ == LiveMode::Off) return false;
   if (wall - last_shown_ < minInterval()) return false;
   if (mode_ == LiveMode::Unlimited) return true;
+  // The result is drawn when the run ends: a frame shown just before would be replaced at once.
+  if (remaining >= 0 && remaining < kUsefulSeconds) return false;
   // Every mode but Unlimited keeps to the budget: a fixed rate is a ceiling, not a promise.
-  return fits(cpu, frame_cost_, wall);
+  return fits(cpu, nextFrameCost(), wall);
 }
 
 const char* to_string(LiveMode m) {

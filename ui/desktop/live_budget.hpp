@@ -28,14 +28,26 @@ CpuSplit sample_cpu_split();
 // Decides when the live view may show a frame or update the status line. Predictive: an
 // update is shown only if the display's CPU since the run started, plus what the update is
 // expected to cost, stays within the fraction of the solver's CPU. What an update costs is
-// measured: the display CPU from showing it to the next check (its repaint: on software OpenGL
-// each one recomposes the whole window with its GL views). The estimates carry over to the
-// next run in the same window; before the first measurement the repaint at the run's start
-// stands for both.
+// measured: the display CPU from showing it to the next check (its repaint). The estimates
+// carry over to the next run in the same window; before the first measurement the repaint at
+// the run's start stands for both.
+// A run's first live frame costs several later ones: it builds the result display (the result
+// scene's first render compiles its shaders, the plot views are created, each with a GL
+// context and a first render; bench_gui_live, roof at 0.3 m on llvmpipe: first frame 0.3 s,
+// later ones 0.1 s). It has its own estimate: the first frame measured in the last run, before
+// any the prior the window gives (setFirstFramePrior). So on a short run the first frame waits
+// until the solver has earned it, and a run too short to earn it shows none: its result is
+// drawn when it ends anyway. For the same reason no frame is shown when the run is predicted
+// to end within a second (kUsefulSeconds): it would be replaced by the result at once.
 class LiveBudget {
  public:
   explicit LiveBudget(double fraction = 0.10) : fraction_(fraction) {}
+  static constexpr double kUsefulSeconds = 1.0;
   void setMode(LiveMode m) { mode_ = m; }
+  // Expected display CPU [s] of a run's first live frame until one has been measured (the
+  // window: twice its 3D view's first render, for the result scene's and a plot view's first
+  // renders). Not used once a first frame was measured.
+  void setFirstFramePrior(double seconds) { first_frame_prior_ = seconds; }
   LiveMode mode() const { return mode_; }
   double fraction() const { return fraction_; }
   // A run starts: `cpu` and `wall` [s] are the reference for what follows.
@@ -44,9 +56,10 @@ class LiveBudget {
   // interval has not passed for either kind of update, or while the solver cannot yet have
   // earned the next update even at full speed on every core.
   bool due(double wall) const;
-  // May a live frame be shown now? `cpu` is the current split, `wall` the current time [s].
-  // When true the caller shows one and calls shown(wall, cpu).
-  bool allow(const CpuSplit& cpu, double wall);
+  // May a live frame be shown now? `cpu` is the current split, `wall` the current time [s],
+  // `remaining` the run's predicted remaining wall time [s] (negative: unknown). When true the
+  // caller shows one and calls shown(wall, cpu).
+  bool allow(const CpuSplit& cpu, double wall, double remaining = -1);
   void shown(double wall, const CpuSplit& cpu);
   // May the status line (step, ETA, progress bar) be updated now? At most once a second
   // (Unlimited: every 0.1 s), within the same budget in every mode but Unlimited, and at
@@ -62,6 +75,9 @@ class LiveBudget {
   double minInterval() const;
   // Expected display CPU of a live frame and of a status update [s] (negative: not measured).
   double frameCost() const { return frame_cost_; }
+  // Expected display CPU of the next live frame [s]: the first frame's estimate while the run
+  // has shown none.
+  double nextFrameCost() const;
   double statusCost() const { return status_cost_; }
 
  private:
@@ -76,6 +92,10 @@ class LiveBudget {
   Last last_ = Last::None;      // the update whose cost measure() attributes next
   double display_at_last_ = 0;  // display CPU when it was shown
   double frame_cost_ = -1, status_cost_ = -1;
+  double first_frame_cost_ = -1;   // measured on the last run's first frame
+  double first_frame_prior_ = -1;  // until then
+  long frames_ = 0;                // shown in this run
+  bool measuring_first_ = false;   // the frame measure() attributes next is the run's first
 };
 
 const char* to_string(LiveMode m);

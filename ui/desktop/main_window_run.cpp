@@ -63,6 +63,10 @@ void MainWindow::startRun() {
   results_->setFrames({}, true);
   raise_plots_ = true;  // the live plots come to the front with the run's first plot
   live_label_->clear();
+  // The run's first live frame renders the result scene for the first time (its shaders) and
+  // creates the plot views (a GL context and a first render each): about two first renders of
+  // a view, as measured on this machine by the 3D view's (live_budget.hpp).
+  if (view_->firstRenderCpu() >= 0) run_->setFirstFramePrior(2 * view_->firstRenderCpu());
   appendLog(tr("Running %1 (%2 particles)").arg(doc_->displayName()).arg(model_->particles.size()));
   run_->start(doc_->currentCase());
 }

@@ -52,6 +52,7 @@ void RunController::start(const Case& c) {
   pending_.reset();
   pending_progress_.reset();
   live_sent_ = 0;
+  eta_ = -1;
   wall_.start();
   budget_.start(sample_cpu_split(), 0.0);
   setState(State::Running);
@@ -99,6 +100,8 @@ void RunController::onWorkerUpdate(std::shared_ptr<const LiveUpdate> u) {
 
 void RunController::onWorkerProgress(const Progress& p) {
   pending_progress_ = p;
+  eta_ = p.eta_s;
+  eta_at_ = wall_.elapsed() / 1000.0;
 }
 
 void RunController::flushProgress() {
@@ -116,7 +119,8 @@ void RunController::flushLive() {
   const CpuSplit cpu = sample_cpu_split();
   budget_.measure(cpu);
   // A paused run is being looked at: its newest frame is shown at once, whatever the mode.
-  if (pending_ && (paused || budget_.allow(cpu, now))) {
+  const double remaining = eta_ < 0 ? -1.0 : std::max(0.0, eta_ - (now - eta_at_));
+  if (pending_ && (paused || budget_.allow(cpu, now, remaining))) {
     budget_.shown(now, cpu);
     ++live_sent_;
     emit liveUpdate(std::move(pending_));

@@ -40,6 +40,9 @@ class RunController : public QObject {
   // display's CPU within 10 % of the solver's.
   void setLiveMode(LiveMode m) { budget_.setMode(m); }
   LiveMode liveMode() const { return budget_.mode(); }
+  // Expected display CPU [s] of a run's first live frame before one was measured (see
+  // LiveBudget::setFirstFramePrior).
+  void setFirstFramePrior(double seconds) { budget_.setFirstFramePrior(seconds); }
   // Display and solver CPU time of the current (or last) run so far [s].
   CpuSplit cpuUsed() const;
   // Live updates emitted in the current (or last) run.
@@ -84,9 +87,9 @@ class RunController : public QObject {
   QTimer live_timer_;
   QElapsedTimer wall_;
   // The limit is 10 % of the solver's CPU; the budget plans for 9 %: what the next update
-  // costs is predicted from the last ones (they vary by some 20 %), and the run's fixed
-  // repaints come on top (bench_gui_live: 9.9 % planned at 10 % on the roof at 0.15 m).
+  // costs is predicted from the last ones (they vary by some 20 %).
   LiveBudget budget_{0.09};
+  double eta_ = -1, eta_at_ = 0;  // the newest progress's ETA [s] and when it came [s]
   CpuSplit last_cpu_;  // the split at the end of the last run
   long live_sent_ = 0;
   std::shared_ptr<const LiveUpdate> pending_;

@@ -21,6 +21,8 @@
 #include <vtkRenderer.h>
 #include <vtkRendererCollection.h>
 
+#include "ui/desktop/live_budget.hpp"
+
 namespace shellsph::desktop {
 
 namespace {
@@ -155,6 +157,8 @@ void VtkViewWidget::resizeEvent(QResizeEvent* e) {
 }
 
 void VtkViewWidget::renderNow() {
+  // The first render's CPU (context, shaders) is measured; the split reads /proc: once only.
+  const double cpu0 = render_count_ == 0 ? sample_cpu_split().display : 0.0;
   if (!initializeGL()) return;
   if (!context_->makeCurrent(surface_.get())) return;
   const double dpr = devicePixelRatioF();
@@ -192,7 +196,7 @@ void VtkViewWidget::renderNow() {
   f->glBindFramebuffer(GL_FRAMEBUFFER, 0);
   state->Reset();
   dirty_ = false;
-  ++render_count_;
+  if (render_count_++ == 0) first_render_cpu_ = sample_cpu_split().display - cpu0;
   emit rendered();
 }
 

@@ -59,6 +59,10 @@ class VtkViewWidget : public QWidget {
   QImage snapshot();
   // Number of VTK renders performed (for tests and frame-rate measurements).
   long renderCount() const { return render_count_; }
+  // Display CPU [s] (this thread + llvmpipe's, live_budget.hpp) of the view's first render:
+  // creating its GL context, compiling the scene's shaders; negative before it. What a view's
+  // first render costs on this machine (the live-view budget's estimate of a run's first frame).
+  double firstRenderCpu() const { return first_render_cpu_; }
 
  signals:
   void rendered();
@@ -94,6 +98,7 @@ class VtkViewWidget : public QWidget {
   bool dirty_ = true;  // the scene changed since image_ was rendered
   bool gl_failed_ = false;
   long render_count_ = 0;
+  double first_render_cpu_ = -1;
   QPoint press_pos_;
   bool left_down_ = false, dragged_ = false;
   QPoint right_press_pos_;
