@@ -6,6 +6,8 @@
 #include <QtTest>
 #include <filesystem>
 #include <vtkCoordinate.h>
+#include <vtkProp.h>
+#include <vtkPropCollection.h>
 #include <vtkRenderer.h>
 #include <vtkSmartPointer.h>
 
@@ -171,6 +173,56 @@ class SceneImages : public QObject {
   void plot_reaction() {
     const auto s = testing::quarter_plate_run(5, 6);
     check(render_plot(reaction_plot(s.run, "x_max"), kSize), "plot_reaction_x_max");
+  }
+  // At the GUI's view width beside its docks (~500 px of a 1300 px window) the bar and its
+  // labels take 14 % of the width: the model (every 3D prop: surface, outline, markers) keeps
+  // clear of the bar's rectangle (from its left edge to the right edge, over its height) in
+  // the iso, top and front views of the mirrored quarter plate, and still spans at least half
+  // of the width left of the bar. Model pixels: those that change when the 3D props are hidden
+  // (the 2D ones, bar and texts, hidden in both renders).
+  void model_clear_of_the_bar_at_narrow_widths() {
+    const auto s = testing::quarter_plate_run(11);
+    const ImageSize size{497, 450};
+    for (CameraView view : {CameraView::Iso, CameraView::Top, CameraView::Front}) {
+      OffscreenWindow win(size);
+      apply_default_background(win.renderer());
+      Scene scene(win.renderer());
+      scene.set_model(s.model, s.run);
+      SceneOptions o;
+      o.field.field = Field::DisplacementZ;
+      scene.show(s.run.frames.back(), o, &s.run);
+      scene.reset_camera(view);
+      const Image full = win.render();
+      if (view == CameraView::Iso) {
+        std::filesystem::create_directories(kOutput);
+        write_png(full, kOutput + "/narrow_bar_clear_iso.png");  // to look at
+      }
+      vtkPropCollection* props = win.renderer()->GetViewProps();
+      std::vector<vtkProp*> shown3d;
+      props->InitTraversal();
+      for (vtkProp* p = props->GetNextProp(); p; p = props->GetNextProp()) {
+        if (p->IsA("vtkActor2D")) p->VisibilityOff();
+        else if (p->GetVisibility()) shown3d.push_back(p);
+      }
+      const Image model = win.render();
+      for (vtkProp* p : shown3d) p->VisibilityOff();
+      const Image background = win.render();
+      const int bar_x = static_cast<int>(Scene::bar_left(size.width, size.height) * size.width);
+      const int top = static_cast<int>((1 - 0.84) * size.height), bottom = size.height - static_cast<int>(0.12 * size.height);
+      int under_bar = 0, left_px = size.width, right_px = -1;
+      for (int y = 0; y < size.height; ++y)
+        for (int x = 0; x < size.width; ++x) {
+          const unsigned char *a = model.pixel(x, y), *b = background.pixel(x, y);
+          if (std::abs(a[0] - b[0]) + std::abs(a[1] - b[1]) + std::abs(a[2] - b[2]) <= 6) continue;
+          left_px = std::min(left_px, x), right_px = std::max(right_px, x);
+          under_bar += x >= bar_x && y >= top && y < bottom;
+        }
+      const QString what = QString("%1 view: model x %2..%3, bar from x %4, %5 model pixels under it")
+                               .arg(to_string(view)).arg(left_px).arg(right_px).arg(bar_x).arg(under_bar);
+      qInfo("%s", qPrintable(what));
+      QVERIFY2(under_bar == 0, qPrintable(what));
+      QVERIFY2(right_px - left_px >= bar_x / 2, qPrintable(what));
+    }
   }
   // Item 4: picking a pixel returns the particle under it and its value.
   void pick_returns_the_value_under_the_cursor() {

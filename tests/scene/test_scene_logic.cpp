@@ -4,6 +4,9 @@
 #include <QtTest>
 #include <algorithm>
 #include <cmath>
+#include <vtkCamera.h>
+#include <vtkCommand.h>
+#include <vtkDoubleArray.h>
 #include <vtkNew.h>
 #include <vtkPropCollection.h>
 #include <vtkRenderer.h>
@@ -339,6 +342,50 @@ class SceneLogic : public QObject {
     scene.show(s.run.frames.back(), o, &s.run);
     QVERIFY(!scene.state().max_marker.hit);
   }
+  // A probe off the symmetry planes of a quarter model is on every mirrored copy: its marker
+  // and label sit on the copy nearest the camera (front view: the y < 0 copy; back view: the
+  // modelled part), always the probe's own particle. A probe on both planes (the centre) has
+  // all its copies at one point: the modelled part's.
+  void probe_markers_sit_on_the_copy_in_sight() {
+    auto s = testing::quarter_plate_run(11);
+    const int n = 11, q = 8 * n + 5;  // particle (0.25, 0.4)
+    s.run.probes.push_back({"Q", q, s.model.particles.position[q]});
+    vtkNew<vtkRenderer> renderer;
+    Scene scene(renderer);
+    scene.set_model(s.model, s.run);
+    SceneOptions o;
+    o.field.field = Field::DisplacementZ;
+    scene.show(s.run.frames.back(), o, &s.run);
+    QCOMPARE(scene.state().mirror_copies, 4);
+    QCOMPARE(scene.state().probe_markers, 2);
+    QCOMPARE(int(scene.state().probe_marker_at.size()), 2);
+    scene.reset_camera(CameraView::Front);
+    const PickedValue front = scene.state().probe_marker_at[1];
+    QVERIFY(front.hit);
+    QCOMPARE(front.particle, q);
+    QVERIFY(front.copy > 0);
+    QVERIFY(std::abs(front.reference[1] + 0.4) < 1e-12);  // the near copy, y = -0.4
+    QVERIFY(std::abs(std::abs(front.reference[0]) - 0.25) < 1e-12);
+    QCOMPARE(scene.state().probe_marker_at[0].copy, 0);  // the centre: one point, copy 0
+    QCOMPARE(scene.state().probe_marker_at[0].particle, 0);
+    scene.reset_camera(CameraView::Back);
+    const PickedValue back = scene.state().probe_marker_at[1];
+    QCOMPARE(back.particle, q);
+    QVERIFY(std::abs(back.reference[1] - 0.4) < 1e-12);
+    QVERIFY(std::abs(back.reference[0] - 0.25) < 1e-12);
+    QCOMPARE(back.copy, 0);
+    // Re-placed on every render (the renderer's StartEvent), not only on a camera reset: the
+    // camera turned to the front by hand.
+    vtkCamera* cam = renderer->GetActiveCamera();
+    cam->SetFocalPoint(0, 0, 0);
+    cam->SetPosition(0, -5, 1);
+    renderer->InvokeEvent(vtkCommand::StartEvent);
+    QVERIFY(scene.state().probe_marker_at[1].reference[1] < -0.39);
+    o.show_probes = false;
+    scene.show(s.run.frames.back(), o, &s.run);
+    QCOMPARE(scene.state().probe_markers, 0);
+    QVERIFY(scene.state().probe_marker_at.empty());
+  }
   // Issue 18: the run's stability mode is shown like a frame, at its own amplitude (the
   // normalised mode at true scale; the run's automatic factor stays that of its frames) and
   // with its own colour range (not the run's, even for "whole run").
@@ -485,6 +532,54 @@ class SceneLogic : public QObject {
     scene.show(f, o);
     QCOMPARE(scene.state().range_min, -0.01);
     QCOMPARE(scene.state().range_max, 0.01);
+  }
+  // Item 12: a two-signed bar is labelled at its ends and at round values with 0 among them
+  // (ParaView's range labels with its automatic ones); a round value that would touch an end's
+  // label is left out. One-signed bars and banded ones keep their even labels.
+  void two_signed_bars_have_a_zero_tick() {
+    using V = std::vector<double>;
+    QCOMPARE(zero_tick_labels(-91.8, 13.7, 4.0), (V{-91.8, -80, -60, -40, -20, 0, 13.7}));
+    QCOMPARE(zero_tick_labels(-91.8, 13.7, 12.0), (V{-91.8, -60, -40, -20, 0, 13.7}));
+    // The step grows (20 -> 50) until the round values are 25 apart; 0 would touch 13.7.
+    QCOMPARE(zero_tick_labels(-91.8, 13.7, 25.0), (V{-91.8, -50, 13.7}));
+    QCOMPARE(zero_tick_labels(0.0, 5.0, 0.1), (V{0.0, 5.0}));
+    const V small = zero_tick_labels(-0.0031, 0.0472, 0.001);  // steps of 0.01
+    QCOMPARE(small.size(), std::size_t(7));
+    QCOMPARE(small[1], 0.0);
+    QVERIFY(std::abs(small[5] - 0.04) < 1e-15);
+
+    const auto s = testing::plate_run(11, 3);
+    vtkNew<vtkRenderer> renderer;
+    Scene scene(renderer);
+    scene.set_model(s.model, s.run);
+    Frame f = s.run.frames.back();  // w in [-0.02, 0]; one corner lifted to +0.005
+    f.displacement[0][2] = 0.005;
+    SceneOptions o;
+    o.field.field = Field::DisplacementZ;
+    o.mirror = false;
+    auto bar_labels = [&]() -> V {
+      renderer->InvokeEvent(vtkCommand::StartEvent);  // labels are laid out per render
+      vtkPropCollection* props = renderer->GetViewProps();
+      props->InitTraversal();
+      for (vtkProp* p = props->GetNextProp(); p; p = props->GetNextProp())
+        if (auto* bar = vtkScalarBarActor::SafeDownCast(p)) {
+          if (!bar->GetUseCustomLabels() || !bar->GetCustomLabels()) return {};
+          V v;
+          for (vtkIdType k = 0; k < bar->GetCustomLabels()->GetNumberOfValues(); ++k)
+            v.push_back(bar->GetCustomLabels()->GetValue(k));
+          return v;
+        }
+      return {};
+    };
+    scene.show(f, o);
+    QCOMPARE(bar_labels(), (V{-20, -15, -10, -5, 0, 5}));  // mm
+    o.bands = 5;  // band edges stay the labels
+    scene.show(f, o);
+    QVERIFY(bar_labels().empty());
+    o.bands = 0;
+    f.displacement[0][2] = 0.0;  // one-signed: even labels
+    scene.show(f, o);
+    QVERIFY(bar_labels().empty());
   }
   void parallel_projection_for_axis_views() {
     const auto s = testing::plate_run(11, 3);

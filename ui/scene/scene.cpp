@@ -16,6 +16,7 @@
 #include <vtkLightCollection.h>
 #include <vtkLightKit.h>
 #include <vtkLookupTable.h>
+#include <vtkMatrix4x4.h>
 #include <vtkPlane.h>
 #include <vtkPointData.h>
 #include <vtkPolyData.h>
@@ -47,6 +48,33 @@ double auto_warp_factor(double max_abs_u, double model_size, double fraction) {
   return std::max(1.0, nice);
 }
 
+std::vector<double> zero_tick_labels(double lo, double hi, double min_gap) {
+  const double span = hi - lo;
+  if (!(lo < 0 && hi > 0) || !std::isfinite(span)) return {lo, hi};
+  // Round steps are m x 10^k, m = 1, 2, 5: the one nearest to span / 5 (in ratio), then the
+  // next larger ones until the multiples are min_gap apart.
+  const double target = span / 5;
+  double decade = std::pow(10.0, std::floor(std::log10(target)));
+  const double mantissa[3] = {1, 2, 5};
+  int m = 0;
+  for (int k = 1; k < 3; ++k)
+    if (std::abs(std::log(mantissa[k] * decade / target)) <
+        std::abs(std::log(mantissa[m] * decade / target)))
+      m = k;
+  if (std::abs(std::log(10 * decade / target)) < std::abs(std::log(mantissa[m] * decade / target)))
+    m = 0, decade *= 10;
+  for (int k = 0; mantissa[m] * decade < min_gap && k < 30; ++k)
+    if (++m == 3) m = 0, decade *= 10;
+  const double step = mantissa[m] * decade;
+  std::vector<double> out{lo};
+  for (long k = static_cast<long>(std::ceil(lo / step)); static_cast<double>(k) * step < hi; ++k) {
+    const double v = static_cast<double>(k) * step;
+    if (v - lo >= min_gap && hi - v >= min_gap) out.push_back(v);
+  }
+  out.push_back(hi);
+  return out;
+}
+
 bool has_stability_mode(const RunResult& run) {
   return !run.stability.mode.displacement.empty();
 }
@@ -76,6 +104,8 @@ struct Scene::Impl {
   std::vector<SupportSpec> supports;
   bool has_model = false;
   bool bar_visible = true;
+  bool zero_tick = false;              // the bar's labels: zero_tick_labels (scale_texts)
+  double bar_lo = 0.0, bar_hi = 0.0;  // its range, display units
   double auto_warp = std::numeric_limits<double>::infinity();  // ratchets down per model
   Projection projection = Projection::Auto;
   SceneState state;
@@ -97,10 +127,13 @@ struct Scene::Impl {
   std::vector<vtkSmartPointer<vtkProp>> annotations;  // rebuilt per frame
   std::vector<ScaledText> texts;  // caption, bar title, note and the annotations' texts
   unsigned long observer = 0;     // renderer StartEvent -> scale_texts, place_extrema
-  // Min/max markers and, for each, the displayed points with that value (the mirrored copies
-  // of the extremum): the marker goes to the one nearest the camera (place_extrema).
+  // Min/max and probe markers and, for each, the displayed points it may sit on (the mirrored
+  // copies of the extremum or of the probe's particle): the marker goes to the one nearest the
+  // camera (place_markers).
   std::vector<ExtremumMarker> extrema;
   std::vector<std::vector<int>> extremum_candidates;
+  std::vector<ProbeMarker> probe_marks;
+  std::vector<std::vector<int>> probe_candidates;
 
   void add(vtkProp* p) { renderer->AddViewProp(p); }
   void clear_annotations() {
@@ -108,6 +141,9 @@ struct Scene::Impl {
     annotations.clear();
     extrema.clear();
     extremum_candidates.clear();
+    probe_marks.clear();
+    probe_candidates.clear();
+    state.probe_marker_at.clear();
     texts.resize(3);  // keep caption, bar title and note
   }
   void take(AnnotationProps a) {
@@ -115,7 +151,8 @@ struct Scene::Impl {
     for (auto& t : a.texts) texts.push_back(t);
   }
   void scale_texts();
-  void place_extrema();
+  int nearest_to_camera(const std::vector<int>& candidates) const;
+  void place_markers();
   void setup_props();
   void ensure_display(bool mirror);
   double warp_factor(const Frame& frame, const Warp& warp, const RunResult* run);
@@ -195,9 +232,56 @@ void Scene::Impl::setup_props() {
   texts = {{caption, 15, -1}, {bar_title, 16, -1}, {bar_note, 13, -1}};
 }
 
+namespace {
+double text_scale(int width, int height) {
+  return std::clamp(std::min(width / 1200.0, height / 800.0), 0.75, 1.5);
+}
+}  // namespace
+
+double Scene::bar_left(int width, int height) {
+  // The bar and its labels take 10.5 % of the width, but at least 95 px at the font scale: on a
+  // narrow view (the GUI's, 485 px) labels such as "-91.8" otherwise lose their last digits at
+  // the right edge. Its right edge stays at 99 %.
+  const double s = text_scale(width, height);
+  return 0.99 - (width > 0 ? std::clamp(95.0 * s / width, 0.105, 0.35) : 0.105);
+}
+
+void Scene::fit_beside_bar() {
+  Impl& d = *impl_;
+  vtkCamera* cam = d.renderer->GetActiveCamera();
+  cam->SetWindowCenter(0.0, 0.0);
+  if (!d.bar_visible || d.displayed.empty()) return;
+  const int* size = d.renderer->GetSize();
+  const int w = std::max(size[0], 1), h = std::max(size[1], 1);
+  // Normalised device x of the displayed points (-1 left edge .. 1 right edge), centred view.
+  vtkMatrix4x4* m = cam->GetCompositeProjectionTransformMatrix(double(w) / h, -1, 1);
+  double lo = std::numeric_limits<double>::infinity(), hi = -lo;
+  for (const Vec3& x : d.displayed) {
+    const double in[4] = {x[0], x[1], x[2], 1.0};
+    double out[4];
+    m->MultiplyPoint(in, out);
+    if (!(out[3] > 0)) continue;  // behind the camera
+    lo = std::min(lo, out[0] / out[3]), hi = std::max(hi, out[0] / out[3]);
+  }
+  if (!(hi >= lo)) return;
+  const double margin = 0.04;                                  // 2 % of the width
+  const double right = 2 * bar_left(w, h) - 1 - margin, left = -1 + margin;
+  double shift = 0.07;  // a little to the left, away from the bar
+  if (hi - shift > right) shift = hi - right;
+  if (lo - shift < left && hi - lo > right - left) {
+    // Too wide for the part left of the bar: zoom out (NDC scale about the centre) to fit it.
+    const double k = (right - left) / (hi - lo);
+    cam->Zoom(k);
+    shift = k * hi - right;
+  } else if (lo - shift < left) {
+    shift = std::max(0.0, lo - left);  // fits: as far left as the left margin allows
+  }
+  cam->SetWindowCenter(shift, 0.0);
+}
+
 void Scene::Impl::scale_texts() {
   const int* size = renderer->GetSize();
-  const double s = std::clamp(std::min(size[0] / 1200.0, size[1] / 800.0), 0.75, 1.5);
+  const double s = text_scale(size[0], size[1]);
   // Legend rows start right of the orientation triad.
   const int legend_x = triad.renderer ? static_cast<int>(triad_width_px(size) + 8 * s) : 0;
   for (ScaledText& t : texts) {
@@ -207,12 +291,19 @@ void Scene::Impl::scale_texts() {
                                   static_cast<int>((10 + 22 * t.legend_row) * s));
   }
   bar->GetLabelTextProperty()->SetFontSize(static_cast<int>(std::lround(14 * s)));
-  // The bar and its labels take 10.5 % of the width, but at least 95 px at the font scale: on a
-  // narrow view (the GUI's, 485 px) labels such as "-91.8" otherwise lose their last digits at
-  // the right edge. Its right edge stays at 99 %.
-  const double bar_width = size[0] > 0 ? std::clamp(95.0 * s / size[0], 0.105, 0.35) : 0.105;
-  bar->SetPosition(0.99 - bar_width, 0.12);
-  bar->SetWidth(bar_width);
+  const double left = bar_left(size[0], size[1]);
+  bar->SetPosition(left, 0.12);
+  bar->SetWidth(0.99 - left);
+  // A two-signed range: labels at round values with 0 among them, 1.4 label heights apart on
+  // the bar (its colours take about 0.9 of its 72 % of the height).
+  bar->SetUseCustomLabels(zero_tick);
+  if (zero_tick) {
+    const double bar_px = 0.9 * 0.72 * (size[1] > 0 ? size[1] : 800);
+    const double gap = 1.4 * 14 * s / bar_px * (bar_hi - bar_lo);
+    auto labels = vtkSmartPointer<vtkDoubleArray>::New();
+    for (double v : zero_tick_labels(bar_lo, bar_hi, gap)) labels->InsertNextValue(v);
+    bar->SetCustomLabels(labels);
+  }
   // The bar's title and the sign note are right-aligned at 98.5 % of the width: on a narrow
   // view (the GUI's, beside its docks) a long one would run past the left edge, so its font
   // shrinks until it fits 97 % of the width.
@@ -230,26 +321,41 @@ void Scene::Impl::scale_texts() {
   sync_triad(triad, renderer);
 }
 
-void Scene::Impl::place_extrema() {
-  // A mirrored shape has each extremum on several copies; the one the modelled part carries can
-  // be out of sight (the roof's quarter behind the crest in the iso view). The marker goes to
-  // the copy nearest the camera along the view direction, so it sits on what the user sees.
+int Scene::Impl::nearest_to_camera(const std::vector<int>& candidates) const {
   vtkCamera* cam = renderer->GetActiveCamera();
   double eye[3], dop[3];
   cam->GetPosition(eye);
   cam->GetDirectionOfProjection(dop);
+  int best = -1;
+  double best_depth = 0.0;
+  for (int i : candidates) {  // the first wins ties (the modelled part, listed first)
+    const Vec3& x = displayed[static_cast<std::size_t>(i)];
+    const double depth =
+        (x[0] - eye[0]) * dop[0] + (x[1] - eye[1]) * dop[1] + (x[2] - eye[2]) * dop[2];
+    if (best < 0 || depth < best_depth - 1e-9 * display.size) best = i, best_depth = depth;
+  }
+  return best;
+}
+
+void Scene::Impl::place_markers() {
+  // A mirrored shape has each extremum and each probe on several copies; the one the modelled
+  // part carries can be out of sight (the roof's quarter behind the crest in the iso view). A
+  // marker goes to the copy nearest the camera along the view direction, so it sits on what
+  // the user sees.
   for (std::size_t k = 0; k < extrema.size(); ++k) {
-    int best = -1;
-    double best_depth = 0.0;
-    for (int i : extremum_candidates[k]) {
-      const Vec3& x = displayed[static_cast<std::size_t>(i)];
-      const double depth =
-          (x[0] - eye[0]) * dop[0] + (x[1] - eye[1]) * dop[1] + (x[2] - eye[2]) * dop[2];
-      if (best < 0 || depth < best_depth - 1e-9 * display.size) best = i, best_depth = depth;
-    }
+    const int best = nearest_to_camera(extremum_candidates[k]);
     if (best < 0) continue;
-    move_extremum_marker(extrema[k], displayed[static_cast<std::size_t>(best)]);
+    extrema[k].position = displayed[static_cast<std::size_t>(best)];
+    extrema[k].handle.move(extrema[k].position);
     (extrema[k].is_max ? state.max_marker : state.min_marker) = picked(best);
+  }
+  state.probe_marker_at.resize(probe_marks.size());
+  for (std::size_t k = 0; k < probe_marks.size(); ++k) {
+    const int best = nearest_to_camera(probe_candidates[k]);
+    if (best < 0) continue;
+    probe_marks[k].position = displayed[static_cast<std::size_t>(best)];
+    probe_marks[k].handle.move(probe_marks[k].position);
+    state.probe_marker_at[k] = picked(best);
   }
 }
 
@@ -261,7 +367,7 @@ Scene::Scene(vtkRenderer* renderer) : impl_(std::make_unique<Impl>()) {
   callback->SetClientData(impl_.get());
   callback->SetCallback([](vtkObject*, unsigned long, void* impl, void*) {
     static_cast<Impl*>(impl)->scale_texts();
-    static_cast<Impl*>(impl)->place_extrema();
+    static_cast<Impl*>(impl)->place_markers();
   });
   impl_->observer = renderer->AddObserver(vtkCommand::StartEvent, callback);
   apply_default_lighting(renderer);
@@ -502,6 +608,9 @@ void Scene::show(const Frame& frame, const SceneOptions& o, const RunResult* run
   d.bar->SetLookupTable(lut);
   d.bar->SetMaximumNumberOfColors(entries);
   d.bar->SetNumberOfLabels(o.bands > 0 && o.bands <= 10 ? o.bands + 1 : 5);
+  // Bands keep their edges as labels; a continuous two-signed bar gets a 0 (scale_texts).
+  d.zero_tick = o.bands <= 0 && lo < 0 && hi > 0;
+  d.bar_lo = lo, d.bar_hi = hi;
   d.bar_title->SetInput(d.state.zero_field ? (info.label + ": 0 everywhere").c_str()
                                            : d.state.field_label.c_str());
 
@@ -543,10 +652,15 @@ void Scene::Impl::update_annotations(const Frame& frame, const SceneOptions& o,
     std::vector<ProbeMarker> markers;
     for (const ProbeInfo& p : probes) {
       if (p.particle < 0 || p.particle >= np) continue;
-      markers.push_back({p.name, displayed[p.particle]});
+      markers.push_back({p.name, displayed[p.particle], {}});
+      std::vector<int> at;  // the probe's particle on every copy (the modelled part first)
+      for (std::size_t k = 0; k < display.copies.size(); ++k)
+        at.push_back(static_cast<int>(k) * np + p.particle);
+      probe_candidates.push_back(std::move(at));
     }
     take(make_probe_markers(markers, geometry.size));
     state.probe_markers = static_cast<int>(markers.size());
+    probe_marks = std::move(markers);
   }
   if (o.show_supports && !supports.empty()) {
     std::set<std::string> mirrored_edges;  // symmetry edges inside the full shape: not drawn
@@ -584,18 +698,18 @@ void Scene::Impl::update_annotations(const Frame& frame, const SceneOptions& o,
     };
     if (shown(values[imax]) != 0.0 || shown(values[imin]) == 0.0) {
       std::snprintf(buf, sizeof buf, "max %.3g %s", shown(values[imax]), value_unit.c_str());
-      marks.push_back({buf, displayed[imax], true, nullptr, nullptr});
+      marks.push_back({buf, displayed[imax], true, {}});
       extremum_candidates.push_back(copies_of(imax));
     }
     if (values[imin] != values[imax] && shown(values[imin]) != 0.0) {
       std::snprintf(buf, sizeof buf, "min %.3g %s", shown(values[imin]), value_unit.c_str());
-      marks.push_back({buf, displayed[imin], false, nullptr, nullptr});
+      marks.push_back({buf, displayed[imin], false, {}});
       extremum_candidates.push_back(copies_of(imin));
     }
     take(make_extremum_markers(marks, display.size));
     extrema = std::move(marks);
-    place_extrema();
   }
+  place_markers();
   // Local directions and principal directions: glyphs at sample points of the displayed shape,
   // turned with the displayed rotation (warp factor x rotation vector).
   const bool principal = is_principal(o.field.field) && o.show_principal_directions;
@@ -772,11 +886,10 @@ void Scene::reset_camera(CameraView view) {
   d.renderer->ResetCamera();
   // A parallel fit is tighter than a perspective one (it frames the bounding sphere exactly).
   cam->Zoom(parallel ? 0.92 : 1.1);
-  // Shift the model a little to the left, away from the scalar bar on the right.
-  cam->SetWindowCenter(d.bar_visible ? 0.07 : 0.0, 0.0);
+  fit_beside_bar();  // the model left of the scalar bar
   d.renderer->ResetCameraClippingRange();
   d.state.parallel_projection = parallel;
-  d.place_extrema();
+  d.place_markers();
 }
 
 const SceneState& Scene::state() const {

@@ -41,6 +41,13 @@ struct Warp {
 // is shown at true scale (large deformations are never scaled down). 1 when max_abs_u is 0.
 double auto_warp_factor(double max_abs_u, double model_size, double fraction = 0.10);
 
+// Labels of a colour bar over [lo, hi] with lo < 0 < hi (a two-signed field on its data range,
+// ParaView-like): both ends, and the multiples of a round step (1, 2 or 5 x 10^k, about a
+// fifth of the range) between them, 0 among them, where white is. A multiple nearer than
+// `min_gap` to an end is left out (its label would touch the end's), and the step grows
+// until the multiples are min_gap apart. Ascending.
+std::vector<double> zero_tick_labels(double lo, double hi, double min_gap);
+
 enum class RangeMode {
   CurrentFrame,  // min/max of the field in the frame shown
   WholeRun,      // min/max over all frames of the run passed to Scene::show
@@ -133,6 +140,9 @@ struct SceneState {
   // nearest the camera (updated on every render and camera reset; not hit without markers).
   PickedValue min_marker, max_marker;
   int probe_markers = 0;      // number of probe markers drawn
+  // Where each probe marker is drawn: the probe's particle on the copy nearest the camera
+  // (updated like min_marker; `copy` > 0 on a mirrored copy).
+  std::vector<PickedValue> probe_marker_at;
   int support_glyphs = 0;     // number of supported edges drawn
   int local_axis_glyphs = 0;  // points with local-direction glyphs
   int principal_glyphs = 0;   // points with a principal-direction line
@@ -160,6 +170,15 @@ class Scene {
   // Points the renderer's camera at the model from `view` and fits it to the visible props
   // (call after show). Parallel or perspective per SceneOptions::projection of the last show.
   void reset_camera(CameraView view);
+  // Keeps the displayed shape clear of the scalar bar, for the renderer's current size: after a
+  // fit of the whole view, the view is shifted left (7 % of its half-width, more if the shape
+  // would reach within 2 % of the width of the bar's left edge) and, if the shape is too wide
+  // for the part left of the bar, zoomed out until it fits there. No-op without the bar.
+  // reset_camera calls it; the GUI after each of its camera resets.
+  void fit_beside_bar();
+  // The left edge of the scalar bar (with its labels) for a view `width` pixels wide, as a
+  // fraction of the width.
+  static double bar_left(int width, int height);
 
   const SceneState& state() const;
 

@@ -74,11 +74,12 @@ vtkSmartPointer<vtkActor> make_outline(const SceneGeometry& g) {
   return actor;
 }
 
-AnnotationProps make_probe_markers(const std::vector<ProbeMarker>& probes, double model_size) {
+AnnotationProps make_probe_markers(std::vector<ProbeMarker>& probes, double model_size) {
   AnnotationProps out;
   auto& props = out.props;
-  for (const ProbeMarker& p : probes) {
+  for (ProbeMarker& p : probes) {
     auto sphere = vtkSmartPointer<vtkSphereSource>::New();
+    p.handle.sphere = sphere;
     sphere->SetCenter(p.position[0], p.position[1], p.position[2]);
     sphere->SetRadius(0.014 * model_size);
     sphere->SetThetaResolution(24);
@@ -97,6 +98,7 @@ AnnotationProps make_probe_markers(const std::vector<ProbeMarker>& probes, doubl
     auto anchor = vtkSmartPointer<vtkCoordinate>::New();
     anchor->SetCoordinateSystemToWorld();
     anchor->SetValue(p.position[0], p.position[1], p.position[2]);
+    p.handle.anchor = anchor;
     label->GetPositionCoordinate()->SetCoordinateSystemToDisplay();
     label->GetPositionCoordinate()->SetValue(9, 9);  // pixels up and right of the marker
     label->GetPositionCoordinate()->SetReferenceCoordinate(anchor);

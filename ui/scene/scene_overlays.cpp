@@ -136,7 +136,7 @@ AnnotationProps make_extremum_markers(std::vector<ExtremumMarker>& marks, double
   AnnotationProps out;
   for (ExtremumMarker& m : marks) {
     auto sphere = vtkSmartPointer<vtkSphereSource>::New();
-    m.sphere = sphere;
+    m.handle.sphere = sphere;
     sphere->SetCenter(m.position[0], m.position[1], m.position[2]);
     sphere->SetRadius(0.008 * size);
     sphere->SetThetaResolution(16);
@@ -155,7 +155,7 @@ AnnotationProps make_extremum_markers(std::vector<ExtremumMarker>& marks, double
     auto anchor = vtkSmartPointer<vtkCoordinate>::New();
     anchor->SetCoordinateSystemToWorld();
     anchor->SetValue(m.position[0], m.position[1], m.position[2]);
-    m.anchor = anchor;
+    m.handle.anchor = anchor;
     label->GetPositionCoordinate()->SetCoordinateSystemToDisplay();
     // Below right of the maximum, below left of the minimum (probe labels are above right).
     label->GetPositionCoordinate()->SetValue(m.is_max ? 8 : -8, -22);
@@ -174,10 +174,9 @@ AnnotationProps make_extremum_markers(std::vector<ExtremumMarker>& marks, double
   return out;
 }
 
-void move_extremum_marker(ExtremumMarker& m, const Vec3& x) {
-  m.position = x;
-  if (m.sphere) m.sphere->SetCenter(x[0], x[1], x[2]);
-  if (m.anchor) m.anchor->SetValue(x[0], x[1], x[2]);
+void MarkerHandle::move(const Vec3& x) {
+  if (sphere) sphere->SetCenter(x[0], x[1], x[2]);
+  if (anchor) anchor->SetValue(x[0], x[1], x[2]);
 }
 
 // ---- direction glyphs ----------------------------------------------------------------------

@@ -49,12 +49,22 @@ struct AnnotationProps {
   std::vector<ScaledText> texts;                // the texts among them
 };
 
+// The movable parts of a marker (make_probe_markers, make_extremum_markers fill them): its
+// sphere and its label's world anchor. move() puts both at another displayed point (Scene: the
+// mirrored copy nearest the camera, on every render).
+struct MarkerHandle {
+  vtkSmartPointer<vtkSphereSource> sphere;
+  vtkSmartPointer<vtkCoordinate> anchor;
+  void move(const Vec3& x);
+};
+
 struct ProbeMarker {
   std::string name;
-  Vec3 position;  // displayed (deformed) position
+  Vec3 position;        // displayed (deformed) position
+  MarkerHandle handle;  // out
 };
 // Small magenta spheres, each with a framed label beside it (2D overlay).
-AnnotationProps make_probe_markers(const std::vector<ProbeMarker>& probes, double model_size);
+AnnotationProps make_probe_markers(std::vector<ProbeMarker>& probes, double model_size);
 
 // Glyphs along every supported edge (one style per support type) and a legend in the
 // bottom-left corner. `g` and `displayed` hold `copies` mirrored copies of `particles` points
@@ -79,17 +89,14 @@ int triad_width_px(const int* window_size);
 
 // Labelled markers at the minimum and maximum of the field (max: label below right of the
 // marker, min: below left, probes: above right, so that the three do not cover each other when
-// they are close). make_extremum_markers fills `sphere` and `anchor`, through which
-// move_extremum_marker puts a marker at another position later (Scene: on the copy in sight).
+// they are close).
 struct ExtremumMarker {
   std::string label;  // "max 12.3 mm"
   Vec3 position;
   bool is_max = true;
-  vtkSmartPointer<vtkSphereSource> sphere;  // out
-  vtkSmartPointer<vtkCoordinate> anchor;    // out: the label's world anchor
+  MarkerHandle handle;  // out
 };
 AnnotationProps make_extremum_markers(std::vector<ExtremumMarker>& marks, double model_size);
-void move_extremum_marker(ExtremumMarker& m, const Vec3& position);
 
 // Indices of points at least `radius` apart (greedy, in index order).
 std::vector<int> sample_points(const std::vector<Vec3>& points, double radius);
