@@ -36,6 +36,8 @@
 #include <QUndoStack>
 #include <cmath>
 #include <vtkCamera.h>
+#include <vtkProp.h>
+#include <vtkPropCollection.h>
 #include <vtkRenderer.h>
 
 #include "core/io/case_json.hpp"
@@ -348,6 +350,63 @@ class TestGuiPost : public QObject {
                                   .arg(r.height())));
         }
       }
+  }
+
+  // At 1300 px the 3D view is about 500 px wide and the scalar bar with its labels takes 14 %
+  // of it: the result (every 3D prop) keeps clear of the bar's rectangle, after the run and
+  // after a standard view. Model pixels: those that change when the 3D props are hidden (the
+  // 2D ones, bar and texts, hidden in both renders).
+  void resultClearOfTheBarAt1300() {
+    MainWindow w;
+    QVERIFY(test::show_case_file(w, kPlate, 0.05, QSize(1300, 900)));
+    QVERIFY(run_to_end(w));
+    QTest::qWait(200);
+    QVERIFY(w.grab().save(QDir(out_dir()).filePath("gui_bar_clear_1300.png")));
+    VtkViewWidget* view = w.view();
+    const auto model_under_bar = [&](QString& what) {
+      vtkRenderer* r = view->renderer();
+      std::vector<vtkProp*> hidden2d, shown3d;
+      vtkPropCollection* props = r->GetViewProps();
+      props->InitTraversal();
+      for (vtkProp* p = props->GetNextProp(); p; p = props->GetNextProp())
+        if (p->GetVisibility()) (p->IsA("vtkActor2D") ? hidden2d : shown3d).push_back(p);
+      for (vtkProp* p : hidden2d) p->VisibilityOff();
+      const QImage model = view->snapshot().convertToFormat(QImage::Format_RGB32);
+      for (vtkProp* p : shown3d) p->VisibilityOff();
+      const QImage background = view->snapshot().convertToFormat(QImage::Format_RGB32);
+      for (vtkProp* p : hidden2d) p->VisibilityOn();
+      for (vtkProp* p : shown3d) p->VisibilityOn();
+      view->requestRender();
+      const int width = model.width(), height = model.height();
+      const int bar_x = int(scene::Scene::bar_left(width, height) * width);
+      const int top = int((1 - 0.84) * height), bottom = height - int(0.12 * height);
+      int under = 0, right = -1;
+      for (int y = 0; y < height; ++y)
+        for (int x = 0; x < width; ++x) {
+          const QRgb a = model.pixel(x, y), b = background.pixel(x, y);
+          if (std::abs(qRed(a) - qRed(b)) + std::abs(qGreen(a) - qGreen(b)) +
+                  std::abs(qBlue(a) - qBlue(b)) <=
+              6)
+            continue;
+          right = std::max(right, x);
+          under += x >= bar_x && y >= top && y < bottom;
+        }
+      what = QString("%1 x %2 view: model to x %3, bar from x %4, %5 model pixels under it")
+                 .arg(width)
+                 .arg(height)
+                 .arg(right)
+                 .arg(bar_x)
+                 .arg(under);
+      qInfo("%s", qPrintable(what));
+      return right > width / 3 ? under : -1;  // -1: no model drawn
+    };
+    QString what;
+    QVERIFY(view->width() < 600);
+    QVERIFY2(model_under_bar(what) == 0, qPrintable(what));
+    w.action("view_top")->trigger();
+    QVERIFY2(model_under_bar(what) == 0, qPrintable(what));
+    w.action("view_iso")->trigger();
+    QVERIFY2(model_under_bar(what) == 0, qPrintable(what));
   }
 
   // Item 15 on a small screen: below 1400 px the Log is a tab next to Plots and Study; a run

@@ -45,6 +45,7 @@ MainWindow::MainWindow(QWidget* parent)
   view_ = new VtkViewWidget(this);
   view_->setObjectName("view3d");
   scene_ = std::make_unique<ModelScene>(view_->renderer());
+  view_->setAfterCameraReset([this] { scene_->fitBesideBar(); });  // a result beside its bar
   setCentralWidget(view_);
   // Picking: the value under the resting mouse (status bar), a click pins it.
   view_->setMouseTracking(true);

@@ -188,6 +188,7 @@ void MainWindow::showResultFrame() {
   const Frame* frame = shownFrame(&run);
   // Particle dots: one setting for the preview, one for results; the toggle shows the one
   // that applies.
+  const bool bar_appears = frame && !showing_result_;
   if (showing_result_ != (frame != nullptr)) {
     showing_result_ = frame != nullptr;
     const QSignalBlocker block(action("showParticles"));
@@ -208,7 +209,11 @@ void MainWindow::showResultFrame() {
     }
   }
   // A result mirrored to the full shape is bigger than the model: the camera fits it once.
-  if (updateFitBounds() && fit_mirrored_ && camera_fitted_) view_->resetCamera();
+  // Otherwise the first result keeps the preview's camera, moved clear of its scalar bar.
+  if (updateFitBounds() && fit_mirrored_ && camera_fitted_)
+    view_->resetCamera();
+  else if (bar_appears)
+    scene_->fitBesideBar();
   scene_->setPicks(picks_, pick_copies_);  // the markers follow the shape shown
   view_->requestRender();
   if (!live_ && run) updatePlots(*run, results_->currentFrame());

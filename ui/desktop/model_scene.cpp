@@ -6,6 +6,7 @@
 #include <vtkActor.h>
 #include <vtkBillboardTextActor3D.h>
 #include <vtkCellArray.h>
+#include <vtkCamera.h>
 #include <vtkCellPicker.h>
 #include <vtkNew.h>
 #include <vtkPoints.h>
@@ -412,6 +413,13 @@ void ModelScene::showPreview(const Overlays& o) {
     I.names[k]->SetPosition(I.displayed[std::size_t(I.name_anchor[k])].data());
     I.names[k]->SetVisibility(o.names);
   }
+}
+
+void ModelScene::fitBesideBar() {
+  if (impl_->result_scene)
+    impl_->result_scene->fit_beside_bar();
+  else
+    impl_->renderer->GetActiveCamera()->SetWindowCenter(0, 0);
 }
 
 scene::SceneState ModelScene::showFrame(const Frame& frame, const RunResult& run,

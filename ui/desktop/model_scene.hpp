@@ -87,6 +87,9 @@ class ModelScene {
   // so that a moderately deformed shape still fits; `mirrored`: of the full shape (the model
   // and its mirrored copies about the case's symmetry planes).
   std::array<double, 6> bounds(bool mirrored = false) const;
+  // After a camera fit: a result shown is kept clear of its scalar bar
+  // (scene::Scene::fit_beside_bar); the preview has no bar.
+  void fitBesideBar();
   // True when the last result frame was drawn with mirrored copies.
   bool showsMirrored() const;
   // The section curve of the last result frame (scene::Scene::section); empty otherwise.

@@ -226,6 +226,8 @@ void VtkViewWidget::resetCamera() {
   } else {
     impl_->renderer->ResetCamera();
   }
+  impl_->renderer->GetActiveCamera()->SetWindowCenter(0, 0);
+  if (after_reset_) after_reset_();
   impl_->renderer->ResetCameraClippingRange();
   requestRender();
 }

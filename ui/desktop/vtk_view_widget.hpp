@@ -11,6 +11,7 @@
 #include <QImage>
 #include <QWidget>
 #include <array>
+#include <functional>
 #include <memory>
 #include <optional>
 
@@ -50,6 +51,9 @@ class VtkViewWidget : public QWidget {
   // Labels and other annotations make VTK's own bounds unreliable, so the scene sets these.
   void setFitBounds(const std::array<double, 6>& bounds);
   void resetCamera();
+  // Called after each camera fit (resetCamera, setStandardView), with the window centre back
+  // at the middle: the scene's own framing (a result keeps clear of its scalar bar).
+  void setAfterCameraReset(std::function<void()> f) { after_reset_ = std::move(f); }
   void setStandardView(StandardView view);
   // Applies at once to the current camera (Auto: keeps what the last standard view set).
   void setProjection(Projection p);
@@ -105,6 +109,7 @@ class VtkViewWidget : public QWidget {
   bool right_down_ = false, right_dragged_ = false;
   QPoint displayPixel(const QPointF& p) const;
   std::optional<std::array<double, 6>> fit_bounds_;
+  std::function<void()> after_reset_;
   Projection projection_ = Projection::Auto;
   void setParallel(bool on);
 };

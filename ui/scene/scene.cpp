@@ -22,6 +22,7 @@
 #include <vtkPolyData.h>
 #include <vtkPolyDataMapper.h>
 #include <vtkPolyDataNormals.h>
+#include <vtkProp3D.h>
 #include <vtkProperty.h>
 #include <vtkRenderWindow.h>
 #include <vtkRenderer.h>
@@ -250,18 +251,30 @@ void Scene::fit_beside_bar() {
   Impl& d = *impl_;
   vtkCamera* cam = d.renderer->GetActiveCamera();
   cam->SetWindowCenter(0.0, 0.0);
-  if (!d.bar_visible || d.displayed.empty()) return;
+  if (!d.bar_visible || d.state.zero_field || d.displayed.empty()) return;  // no bar drawn
   const int* size = d.renderer->GetSize();
   const int w = std::max(size[0], 1), h = std::max(size[1], 1);
   // Normalised device x of the displayed points (-1 left edge .. 1 right edge), centred view.
   vtkMatrix4x4* m = cam->GetCompositeProjectionTransformMatrix(double(w) / h, -1, 1);
   double lo = std::numeric_limits<double>::infinity(), hi = -lo;
-  for (const Vec3& x : d.displayed) {
+  const auto extend = [&](const double* x) {
     const double in[4] = {x[0], x[1], x[2], 1.0};
     double out[4];
     m->MultiplyPoint(in, out);
-    if (!(out[3] > 0)) continue;  // behind the camera
+    if (!(out[3] > 0)) return;  // behind the camera
     lo = std::min(lo, out[0] / out[3]), hi = std::max(hi, out[0] / out[3]);
+  };
+  for (const Vec3& x : d.displayed) extend(x.data());
+  // The 3D annotations reach past the surface (support glyphs, markers): their boxes' corners.
+  for (const auto& p : d.annotations) {
+    auto* p3 = vtkProp3D::SafeDownCast(p);
+    if (!p3 || !p3->GetVisibility()) continue;
+    const double* b = p3->GetBounds();
+    if (!b || !(b[1] >= b[0])) continue;
+    for (int k = 0; k < 8; ++k) {
+      const double c[3] = {b[k & 1], b[2 + ((k >> 1) & 1)], b[4 + ((k >> 2) & 1)]};
+      extend(c);
+    }
   }
   if (!(hi >= lo)) return;
   const double margin = 0.04;                                  // 2 % of the width
