@@ -11,6 +11,7 @@
 #include <QImage>
 #include <QWidget>
 #include <array>
+#include <functional>
 #include <memory>
 #include <optional>
 
@@ -50,6 +51,9 @@ class VtkViewWidget : public QWidget {
   // Labels and other annotations make VTK's own bounds unreliable, so the scene sets these.
   void setFitBounds(const std::array<double, 6>& bounds);
   void resetCamera();
+  // Called after each camera fit (resetCamera, setStandardView), with the window centre back
+  // at the middle: the scene's own framing (a result keeps clear of its scalar bar).
+  void setAfterCameraReset(std::function<void()> f) { after_reset_ = std::move(f); }
   void setStandardView(StandardView view);
   // Applies at once to the current camera (Auto: keeps what the last standard view set).
   void setProjection(Projection p);
@@ -59,6 +63,10 @@ class VtkViewWidget : public QWidget {
   QImage snapshot();
   // Number of VTK renders performed (for tests and frame-rate measurements).
   long renderCount() const { return render_count_; }
+  // Display CPU [s] (this thread + llvmpipe's, live_budget.hpp) of the view's first render:
+  // creating its GL context, compiling the scene's shaders; negative before it. What a view's
+  // first render costs on this machine (the live-view budget's estimate of a run's first frame).
+  double firstRenderCpu() const { return first_render_cpu_; }
 
  signals:
   void rendered();
@@ -94,12 +102,14 @@ class VtkViewWidget : public QWidget {
   bool dirty_ = true;  // the scene changed since image_ was rendered
   bool gl_failed_ = false;
   long render_count_ = 0;
+  double first_render_cpu_ = -1;
   QPoint press_pos_;
   bool left_down_ = false, dragged_ = false;
   QPoint right_press_pos_;
   bool right_down_ = false, right_dragged_ = false;
   QPoint displayPixel(const QPointF& p) const;
   std::optional<std::array<double, 6>> fit_bounds_;
+  std::function<void()> after_reset_;
   Projection projection_ = Projection::Auto;
   void setParallel(bool on);
 };
