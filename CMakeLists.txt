@@ -37,6 +37,11 @@ if(SHELLSPH_SANITIZE)
   add_compile_options(-fsanitize=${SHELLSPH_SANITIZE} -fno-omit-frame-pointer
                       -fno-sanitize-recover=all)
   add_link_options(-fsanitize=${SHELLSPH_SANITIZE})
+  # The sanitizer builds carry debug information (-g), for which ccache hashes the compiler's
+  # working directory unless it is mapped: with the build folder mapped to "build", the asan
+  # and asan-headless folders (and clones elsewhere) share the core's objects. Debug info then
+  # names the build folder "build" (gdb: set substitute-path build <folder>).
+  add_compile_options(-fdebug-prefix-map=${CMAKE_BINARY_DIR}=build)
 endif()
 
 # Fuzzing (issue 19, .ci/fuzz.sh): coverage instrumentation for every target; the fuzz
