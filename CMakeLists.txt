@@ -108,5 +108,15 @@ if(SHELLSPH_BENCHMARKS)
   endif()
 endif()
 
+# A custom target "selection" that builds the targets listed here (;-list). The top-level
+# Makefile is .NOTPARALLEL, so `cmake --build --target a b c` builds the listed targets one after
+# another (each with only its own 1-2 files in parallel); one target that depends on them all lets
+# make build them side by side. .ci/sanitize.sh builds the programs of a test selection this way.
+set(SHELLSPH_BUILD_SELECTION "" CACHE STRING "Targets the custom target 'selection' builds")
+if(SHELLSPH_BUILD_SELECTION)
+  add_custom_target(selection)
+  add_dependencies(selection ${SHELLSPH_BUILD_SELECTION})
+endif()
+
 message(STATUS "ShellSPH ${PROJECT_VERSION}: GUI=${SHELLSPH_GUI} tests=${SHELLSPH_TESTS} "
                "werror=${SHELLSPH_WERROR} pch=${SHELLSPH_PCH} ccache=${CCACHE_PROGRAM}")

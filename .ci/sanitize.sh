@@ -27,7 +27,7 @@ start=$(date +%s)
 bash .ci/setup.sh
 scale=()
 [[ -n "${SANITIZE_TIMEOUT_SCALE:-}" ]] && scale=(-DSHELLSPH_TEST_TIMEOUT_SCALE="$SANITIZE_TIMEOUT_SCALE")
-cmake --preset "$preset" -B "$build" "${scale[@]}" > /dev/null
+cmake --preset "$preset" -B "$build" "${scale[@]}" -DSHELLSPH_BUILD_SELECTION= > /dev/null
 if [[ -n "$labels" || -n "$exclude" ]]; then
   select=()
   [[ -n "$labels" ]] && select+=(-L "^($labels)\$")
@@ -37,7 +37,11 @@ if [[ -n "$labels" || -n "$exclude" ]]; then
   mapfile -t targets < <(join <(ctest --test-dir "$build" -N "${select[@]}" |
                                 sed -n 's/^ *Test *#[0-9]*: \([A-Za-z0-9_]*\)$/\1/p' | sort) \
                               <(cmake --build "$build" --target help | sed -n 's/^\.\.\. //p' | sort))
-  cmake --build "$build" -j2 --target shellsph "${targets[@]}"
+  # One custom target ("selection", CMakeLists.txt) depending on them all: the top-level
+  # Makefile is .NOTPARALLEL, so `--target shellsph a b c` would build them one after another.
+  cmake -B "$build" -DSHELLSPH_BUILD_SELECTION="$(IFS=';'; echo "shellsph;${targets[*]}")" \
+    > /dev/null
+  cmake --build "$build" -j2 --target selection
   set -- "${select[@]}" "$@"
 else
   cmake --build "$build" -j2
