@@ -37,6 +37,11 @@ if(SHELLSPH_SANITIZE)
   add_compile_options(-fsanitize=${SHELLSPH_SANITIZE} -fno-omit-frame-pointer
                       -fno-sanitize-recover=all)
   add_link_options(-fsanitize=${SHELLSPH_SANITIZE})
+  # The sanitizer builds carry debug information (-g), for which ccache hashes the compiler's
+  # working directory unless it is mapped: with the build folder mapped to "build", the asan
+  # and asan-headless folders (and clones elsewhere) share the core's objects. Debug info then
+  # names the build folder "build" (gdb: set substitute-path build <folder>).
+  add_compile_options(-fdebug-prefix-map=${CMAKE_BINARY_DIR}=build)
 endif()
 
 # Fuzzing (issue 19, .ci/fuzz.sh): coverage instrumentation for every target; the fuzz
@@ -101,6 +106,16 @@ if(SHELLSPH_BENCHMARKS)
   if(benchmark_FOUND AND EXISTS ${PROJECT_SOURCE_DIR}/tests/bench/CMakeLists.txt)
     add_subdirectory(tests/bench)
   endif()
+endif()
+
+# A custom target "selection" that builds the targets listed here (;-list). The top-level
+# Makefile is .NOTPARALLEL, so `cmake --build --target a b c` builds the listed targets one after
+# another (each with only its own 1-2 files in parallel); one target that depends on them all lets
+# make build them side by side. .ci/sanitize.sh builds the programs of a test selection this way.
+set(SHELLSPH_BUILD_SELECTION "" CACHE STRING "Targets the custom target 'selection' builds")
+if(SHELLSPH_BUILD_SELECTION)
+  add_custom_target(selection)
+  add_dependencies(selection ${SHELLSPH_BUILD_SELECTION})
 endif()
 
 message(STATUS "ShellSPH ${PROJECT_VERSION}: GUI=${SHELLSPH_GUI} tests=${SHELLSPH_TESTS} "
