@@ -3,11 +3,14 @@
 //   shellsph gui [FILE]      open the GUI (on FILE)
 //   shellsph FILE            same as `shellsph gui FILE` when FILE is an existing file
 //   shellsph CMD [ARGS...]   run a headless command (see --help)
+#include <cstdint>
 #include <cstdio>
 #include <cstdlib>
 #include <cstring>
+#include <malloc.h>
 #include <omp.h>
 #include <string>
+#include <sys/mman.h>
 #include <sys/stat.h>
 #include <unistd.h>
 
@@ -174,7 +177,38 @@ int run_main(int argc, char** argv) {
 // runs itself again with the variable set; if that fails it goes on with the default policy.
 // A process that runs one thread (OMP_NUM_THREADS=1, or unset on a single processor) has no thread
 // that could wait, and skips that second start (about half the CPU of starting the program).
+// Memory in huge pages: the solver's large arrays (the factor, the stiffness, the kernel tables)
+// are touched once each page when they are first written, and on a virtual machine a page fault
+// is dear (pinched cylinder, 1,066 particles: 22,000 page faults, a quarter of the run's CPU).
+// The main heap is reserved in one block of kHeapReserve, marked for transparent huge pages
+// (honoured where the system's policy is "madvise" or "always"), and kept: allocations below
+// kLargeBlock come from it (instead of a fresh mapping each), nothing is given back before exit.
+// Memory is only reserved, not used, until it is written.
+namespace {
+void use_huge_pages() {
+  constexpr std::size_t kHeapReserve = std::size_t(1) << 30, kLargeBlock = std::size_t(256) << 20;
+  if (mallopt(M_MMAP_THRESHOLD, static_cast<int>(kLargeBlock)) == 0 ||
+      mallopt(M_TRIM_THRESHOLD, static_cast<int>(kHeapReserve)) == 0 ||
+      mallopt(M_TOP_PAD, static_cast<int>(kHeapReserve)) == 0)
+    return;
+  // One allocation larger than the heap's free top makes it grow by the pad; the new part of
+  // the heap, from the first huge-page boundary in it to the new break, is marked.
+  char* const before = static_cast<char*>(sbrk(0));
+  void* volatile probe = std::malloc(std::size_t(1) << 20);
+  char* const after = static_cast<char*>(sbrk(0));
+  constexpr std::uintptr_t kHuge = std::uintptr_t(2) << 20;
+  if (probe && before != reinterpret_cast<char*>(-1) && after > before) {
+    const std::uintptr_t first =
+        (reinterpret_cast<std::uintptr_t>(before) + kHuge - 1) & ~(kHuge - 1);
+    const auto end = reinterpret_cast<std::uintptr_t>(after);
+    if (end > first) madvise(reinterpret_cast<void*>(first), end - first, MADV_HUGEPAGE);
+  }
+  std::free(probe);
+}
+}  // namespace
+
 int main(int argc, char** argv) {
+  use_huge_pages();
   const char* threads = std::getenv("OMP_NUM_THREADS");
   const bool one_thread = threads ? threads[0] == '1' && (threads[1] == '\0' || threads[1] == ',')
                                   : sysconf(_SC_NPROCESSORS_ONLN) == 1;
