@@ -49,8 +49,9 @@ fi
 built=$(date +%s)
 # detect_leaks=0: LeakSanitizer reports the allocations Qt, fontconfig, OpenMP and HDF5 keep
 # until exit; the memory errors issue 19 is about (out-of-bounds, use after free, undefined
-# behaviour) are all reported and abort the test.
-export ASAN_OPTIONS="${ASAN_OPTIONS:-detect_leaks=0:abort_on_error=1:strict_string_checks=1}"
+# behaviour) are all reported and abort the test. .ci/asan.supp: reports of ASan's libc
+# interceptors called from named uninstrumented system libraries (each line justified there).
+export ASAN_OPTIONS="${ASAN_OPTIONS:-detect_leaks=0:abort_on_error=1:strict_string_checks=1:suppressions=$PWD/.ci/asan.supp}"
 export UBSAN_OPTIONS="${UBSAN_OPTIONS:-print_stacktrace=1:halt_on_error=1}"
 status=0
 ctest --test-dir "$build" --output-on-failure -j2 --no-tests=error "$@" || status=$?
