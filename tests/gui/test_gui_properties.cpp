@@ -1,5 +1,6 @@
 // Property model, typed entry, undo/redo with merging, modified state. No GL: offscreen.
 #include <QLineEdit>
+#include <QSignalSpy>
 #include <QSpinBox>
 #include <QTest>
 #include <QUndoStack>
@@ -163,6 +164,22 @@ class TestGuiProperties : public QObject {
     QCOMPARE(doc.currentCase().geometry.type, GeometryType::Cylinder);
     QCOMPARE(doc.undoStack()->undoText(), QString("Edit Shape"));
     QVERIFY(!find_property(doc.currentCase(), "geometry.radius").path.empty());
+  }
+
+  // Issue 19 (UBSan on test_gui_post, test_gui_window, test_gui_attach: "member call on address
+  // ... which does not point to an object of type 'MainWindow'"): the undo stack is a member of
+  // the document and is destroyed after its path and result; clearing itself, it emitted
+  // cleanChanged, and the document announced modifiedChanged(false) to the main window, itself
+  // half destroyed, which read the destroyed document's title. A document being destroyed
+  // announces nothing. Before the fix: spy.count() was 1.
+  void destroyingAModifiedDocumentAnnouncesNothing() {
+    auto* doc = new Document;
+    doc->reset(default_case(), nullptr, {});
+    QVERIFY(doc->editProperty("geometry.size_x", 2.0, false));
+    QVERIFY(doc->isModified());
+    QSignalSpy spy(doc, &Document::modifiedChanged);
+    delete doc;
+    QCOMPARE(spy.count(), 0);
   }
 
  private:

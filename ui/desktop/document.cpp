@@ -11,6 +11,13 @@ Document::Document(QObject* parent) : QObject(parent) {
   connect(&undo_, &QUndoStack::cleanChanged, this, [this](bool) { emitModified(); });
 }
 
+// The undo stack (a member) is destroyed after path_ and result_, and its destructor clears
+// it, emitting cleanChanged when the document was modified: a document being destroyed must
+// not announce that to receivers (the main window, itself half destroyed, read the title).
+Document::~Document() {
+  QObject::disconnect(&undo_, nullptr, this, nullptr);
+}
+
 void Document::edit(const QString& name, const Case& after, const QString& merge_key) {
   undo_.push(new CaseEditCommand(this, name, case_, after, merge_key));
 }

@@ -15,6 +15,7 @@ class Document : public QObject {
   Q_OBJECT
  public:
   explicit Document(QObject* parent = nullptr);
+  ~Document() override;
 
   const Case& currentCase() const { return case_; }
   QUndoStack* undoStack() { return &undo_; }
