@@ -73,6 +73,10 @@ function(shellsph_add_qtest)
                                     --unset=WAYLAND_DISPLAY $<TARGET_FILE:${T_NAME}> ${T_ARGS})
     set(_env QT_QPA_PLATFORM=offscreen OMP_NUM_THREADS=1)
   endif()
+  # Qt Test's own watchdog (5 min per test function by default) follows the test's timeout, so
+  # that SHELLSPH_TEST_TIMEOUT_SCALE (x8 under the sanitizers) scales it too (issue 19:
+  # test_gui_post::liveViewModes hit the 5 min under ASan on a loaded machine, no report).
+  list(APPEND _env QTEST_FUNCTION_TIMEOUT=${T_TIMEOUT}000)
   set_tests_properties(${T_NAME} PROPERTIES
     TIMEOUT ${T_TIMEOUT}
     ENVIRONMENT "${_env};${SHELLSPH_TEST_ENV};${T_ENV}"
