@@ -90,7 +90,7 @@ class RunController : public QObject {
   // costs is predicted from the last ones (they vary by some 20 %).
   LiveBudget budget_{0.09};
   double eta_ = -1, eta_at_ = 0;  // the newest progress's ETA [s] and when it came [s]
-  CpuSplit last_cpu_;  // the split at the end of the last run
+  CpuSplit last_cpu_;             // the split at the end of the last run
   long live_sent_ = 0;
   std::shared_ptr<const LiveUpdate> pending_;
   std::optional<Progress> pending_progress_;  // the newest progress not yet shown

@@ -105,7 +105,7 @@ struct Scene::Impl {
   std::vector<SupportSpec> supports;
   bool has_model = false;
   bool bar_visible = true;
-  bool zero_tick = false;              // the bar's labels: zero_tick_labels (scale_texts)
+  bool zero_tick = false;             // the bar's labels: zero_tick_labels (scale_texts)
   double bar_lo = 0.0, bar_hi = 0.0;  // its range, display units
   double auto_warp = std::numeric_limits<double>::infinity();  // ratchets down per model
   Projection projection = Projection::Auto;
@@ -277,7 +277,7 @@ void Scene::fit_beside_bar() {
     }
   }
   if (!(hi >= lo)) return;
-  const double margin = 0.04;                                  // 2 % of the width
+  const double margin = 0.04;  // 2 % of the width
   const double right = 2 * bar_left(w, h) - 1 - margin, left = -1 + margin;
   double shift = 0.07;  // a little to the left, away from the bar
   if (hi - shift > right) shift = hi - right;

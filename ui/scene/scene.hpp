@@ -139,7 +139,7 @@ struct SceneState {
   // Where the min/max markers are drawn: of the copies with the extremum value, the one
   // nearest the camera (updated on every render and camera reset; not hit without markers).
   PickedValue min_marker, max_marker;
-  int probe_markers = 0;      // number of probe markers drawn
+  int probe_markers = 0;  // number of probe markers drawn
   // Where each probe marker is drawn: the probe's particle on the copy nearest the camera
   // (updated like min_marker; `copy` > 0 on a mirrored copy).
   std::vector<PickedValue> probe_marker_at;
