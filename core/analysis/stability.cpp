@@ -7,9 +7,9 @@
 #include <sstream>
 
 #include "core/shell/rotation.hpp"
+#include "core/simulation/solver.hpp"
 #include "core/solve/assembly.hpp"
 #include "core/solve/elimination.hpp"
-#include "core/simulation/solver.hpp"
 
 namespace shellsph::analysis {
 namespace {

@@ -201,14 +201,17 @@ class SceneImages : public QObject {
       std::vector<vtkProp*> shown3d;
       props->InitTraversal();
       for (vtkProp* p = props->GetNextProp(); p; p = props->GetNextProp()) {
-        if (p->IsA("vtkActor2D")) p->VisibilityOff();
-        else if (p->GetVisibility()) shown3d.push_back(p);
+        if (p->IsA("vtkActor2D"))
+          p->VisibilityOff();
+        else if (p->GetVisibility())
+          shown3d.push_back(p);
       }
       const Image model = win.render();
       for (vtkProp* p : shown3d) p->VisibilityOff();
       const Image background = win.render();
       const int bar_x = static_cast<int>(Scene::bar_left(size.width, size.height) * size.width);
-      const int top = static_cast<int>((1 - 0.84) * size.height), bottom = size.height - static_cast<int>(0.12 * size.height);
+      const int top = static_cast<int>((1 - 0.84) * size.height),
+                bottom = size.height - static_cast<int>(0.12 * size.height);
       int under_bar = 0, left_px = size.width, right_px = -1;
       for (int y = 0; y < size.height; ++y)
         for (int x = 0; x < size.width; ++x) {
@@ -217,8 +220,13 @@ class SceneImages : public QObject {
           left_px = std::min(left_px, x), right_px = std::max(right_px, x);
           under_bar += x >= bar_x && y >= top && y < bottom;
         }
-      const QString what = QString("%1 view: model x %2..%3, bar from x %4, %5 model pixels under it")
-                               .arg(to_string(view)).arg(left_px).arg(right_px).arg(bar_x).arg(under_bar);
+      const QString what =
+          QString("%1 view: model x %2..%3, bar from x %4, %5 model pixels under it")
+              .arg(to_string(view))
+              .arg(left_px)
+              .arg(right_px)
+              .arg(bar_x)
+              .arg(under_bar);
       qInfo("%s", qPrintable(what));
       QVERIFY2(under_bar == 0, qPrintable(what));
       QVERIFY2(right_px - left_px >= bar_x / 2, qPrintable(what));

@@ -573,7 +573,7 @@ class SceneLogic : public QObject {
     };
     scene.show(f, o);
     QCOMPARE(bar_labels(), (V{-20, -15, -10, -5, 0, 5}));  // mm
-    o.bands = 5;  // band edges stay the labels
+    o.bands = 5;                                           // band edges stay the labels
     scene.show(f, o);
     QVERIFY(bar_labels().empty());
     o.bands = 0;

@@ -5,8 +5,8 @@
 #include <map>
 #include <vtkActor.h>
 #include <vtkBillboardTextActor3D.h>
-#include <vtkCellArray.h>
 #include <vtkCamera.h>
+#include <vtkCellArray.h>
 #include <vtkCellPicker.h>
 #include <vtkNew.h>
 #include <vtkPoints.h>
