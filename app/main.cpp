@@ -183,10 +183,25 @@ int run_main(int argc, char** argv) {
 // The main heap is reserved in one block of kHeapReserve, marked for transparent huge pages
 // (honoured where the system's policy is "madvise" or "always"), and kept: allocations below
 // kLargeBlock come from it (instead of a fresh mapping each), nothing is given back before exit.
-// Memory is only reserved, not used, until it is written.
+// Memory is only reserved, not used, until it is written. Not done where reserving could fail
+// an allocation: strict overcommit accounting (vm.overcommit_memory = 2), or less than four
+// times the reservation of physical memory.
 namespace {
+bool strict_overcommit() {
+  std::FILE* f = std::fopen("/proc/sys/vm/overcommit_memory", "r");
+  if (!f) return true;  // unknown: assume the worst
+  const int c = std::fgetc(f);
+  std::fclose(f);
+  return c != '0' && c != '1';
+}
+
 void use_huge_pages() {
   constexpr std::size_t kHeapReserve = std::size_t(1) << 30, kLargeBlock = std::size_t(256) << 20;
+  const long pages = sysconf(_SC_PHYS_PAGES), page_size = sysconf(_SC_PAGESIZE);
+  if (pages <= 0 || page_size <= 0 ||
+      static_cast<double>(pages) * static_cast<double>(page_size) < 4.0 * kHeapReserve ||
+      strict_overcommit())
+    return;
   if (mallopt(M_MMAP_THRESHOLD, static_cast<int>(kLargeBlock)) == 0 ||
       mallopt(M_TRIM_THRESHOLD, static_cast<int>(kHeapReserve)) == 0 ||
       mallopt(M_TOP_PAD, static_cast<int>(kHeapReserve)) == 0)
@@ -197,13 +212,19 @@ void use_huge_pages() {
   void* volatile probe = std::malloc(std::size_t(1) << 20);
   char* const after = static_cast<char*>(sbrk(0));
   constexpr std::uintptr_t kHuge = std::uintptr_t(2) << 20;
-  if (probe && before != reinterpret_cast<char*>(-1) && after > before) {
+  const bool grew =
+      probe && before != reinterpret_cast<char*>(-1) && after > before + (kHeapReserve >> 1);
+  if (grew) {
     const std::uintptr_t first =
         (reinterpret_cast<std::uintptr_t>(before) + kHuge - 1) & ~(kHuge - 1);
     const auto end = reinterpret_cast<std::uintptr_t>(after);
     if (end > first) madvise(reinterpret_cast<void*>(first), end - first, MADV_HUGEPAGE);
   }
   std::free(probe);
+  if (!grew) {  // no reservation (an address-space limit, say): glibc's defaults again
+    mallopt(M_TOP_PAD, 128 * 1024);
+    mallopt(M_TRIM_THRESHOLD, 128 * 1024);
+  }
 }
 }  // namespace
 

@@ -32,3 +32,14 @@ if(SHELLSPH_GUI)
   target_compile_definitions(foundation_gui_smoke PRIVATE SHELLSPH_EXE="$<TARGET_FILE:shellsph>")
   add_dependencies(foundation_gui_smoke shellsph)
 endif()
+
+# The heap reservation gives way under an address-space limit (app/main.cpp). Not with the
+# sanitizers: their shadow memory needs far more address space than any such limit allows.
+if(NOT SHELLSPH_SANITIZE)
+  math(EXPR _limit_timeout "120 * ${SHELLSPH_TEST_TIMEOUT_SCALE}")
+  add_test(NAME foundation_address_limit
+           COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/test_address_limit.sh $<TARGET_FILE:shellsph>
+                   ${PROJECT_SOURCE_DIR})
+  set_tests_properties(foundation_address_limit PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT ${_limit_timeout}
+                       LABELS foundation ENVIRONMENT "OMP_NUM_THREADS=1;${SHELLSPH_TEST_ENV}")
+endif()
