@@ -23,6 +23,27 @@
 using namespace shellsph;
 using namespace shellsph::scene;
 
+namespace {
+// The scene's scalar bar among the renderer's props (nullptr when it has none).
+vtkScalarBarActor* scalar_bar(vtkRenderer* renderer) {
+  vtkPropCollection* props = renderer->GetViewProps();
+  props->InitTraversal();
+  for (vtkProp* p = props->GetNextProp(); p; p = props->GetNextProp())
+    if (auto* bar = vtkScalarBarActor::SafeDownCast(p)) return bar;
+  return nullptr;
+}
+
+// The synthetic plate's last frame with both signs: w in [-0.02, 0], one corner lifted to
+// +0.005; shown as uz without mirroring.
+Frame two_signed_frame(const testing::SyntheticRun& s, SceneOptions& o) {
+  Frame f = s.run.frames.back();
+  f.displacement[0][2] = 0.005;
+  o.field.field = Field::DisplacementZ;
+  o.mirror = false;
+  return f;
+}
+}  // namespace
+
 class SceneLogic : public QObject {
   Q_OBJECT
  private slots:
@@ -498,19 +519,14 @@ class SceneLogic : public QObject {
     vtkNew<vtkRenderer> renderer;
     Scene scene(renderer);
     scene.set_model(s.model, s.run);
-    Frame f = s.run.frames.back();  // w in [-0.02, 0]; one corner lifted to +0.005
-    f.displacement[0][2] = 0.005;
     SceneOptions o;
-    o.field.field = Field::DisplacementZ;
-    o.mirror = false;
+    const Frame f = two_signed_frame(s, o);
     scene.show(f, o);
     QCOMPARE(scene.state().range_min, -0.02);
     QCOMPARE(scene.state().range_max, 0.005);
-    vtkScalarsToColors* lut = nullptr;
-    vtkPropCollection* props = renderer->GetViewProps();
-    props->InitTraversal();
-    for (vtkProp* p = props->GetNextProp(); p; p = props->GetNextProp())
-      if (auto* bar = vtkScalarBarActor::SafeDownCast(p)) lut = bar->GetLookupTable();
+    vtkScalarBarActor* bar = scalar_bar(renderer);
+    QVERIFY(bar);
+    vtkScalarsToColors* lut = bar->GetLookupTable();
     QVERIFY(lut);
     double lo_hi[2];
     std::copy_n(lut->GetRange(), 2, lo_hi);
@@ -552,24 +568,16 @@ class SceneLogic : public QObject {
     vtkNew<vtkRenderer> renderer;
     Scene scene(renderer);
     scene.set_model(s.model, s.run);
-    Frame f = s.run.frames.back();  // w in [-0.02, 0]; one corner lifted to +0.005
-    f.displacement[0][2] = 0.005;
     SceneOptions o;
-    o.field.field = Field::DisplacementZ;
-    o.mirror = false;
+    Frame f = two_signed_frame(s, o);
     auto bar_labels = [&]() -> V {
       renderer->InvokeEvent(vtkCommand::StartEvent);  // labels are laid out per render
-      vtkPropCollection* props = renderer->GetViewProps();
-      props->InitTraversal();
-      for (vtkProp* p = props->GetNextProp(); p; p = props->GetNextProp())
-        if (auto* bar = vtkScalarBarActor::SafeDownCast(p)) {
-          if (!bar->GetUseCustomLabels() || !bar->GetCustomLabels()) return {};
-          V v;
-          for (vtkIdType k = 0; k < bar->GetCustomLabels()->GetNumberOfValues(); ++k)
-            v.push_back(bar->GetCustomLabels()->GetValue(k));
-          return v;
-        }
-      return {};
+      vtkScalarBarActor* bar = scalar_bar(renderer);
+      if (!bar || !bar->GetUseCustomLabels() || !bar->GetCustomLabels()) return {};
+      V v;
+      for (vtkIdType k = 0; k < bar->GetCustomLabels()->GetNumberOfValues(); ++k)
+        v.push_back(bar->GetCustomLabels()->GetValue(k));
+      return v;
     };
     scene.show(f, o);
     QCOMPARE(bar_labels(), (V{-20, -15, -10, -5, 0, 5}));  // mm
