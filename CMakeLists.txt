@@ -59,12 +59,32 @@ target_compile_options(shellsph_warnings INTERFACE -Wall -Wextra
   $<$<BOOL:${SHELLSPH_WERROR}>:-Werror>)
 
 find_package(Eigen3 3.3 REQUIRED NO_MODULE)
-find_package(HDF5 REQUIRED COMPONENTS C CXX)
+find_package(HDF5 REQUIRED COMPONENTS C)
+find_package(Threads REQUIRED)
 if(HDF5_IS_PARALLEL)
   message(FATAL_ERROR "Found the MPI flavour of HDF5; ShellSPH needs the serial library (libhdf5-dev).")
 endif()
+# shellsph_hdf5: HDF5 for the core and the tests that read its files, one copy per program. The
+# static archive where it is installed (Debian's libhdf5-dev has it): the shared library brings
+# about 40 others with it (libcurl, GnuTLS, Kerberos, LDAP, for an S3 driver ShellSPH never
+# uses), which cost every start of the program about 450 page faults and 15 ms of CPU (issue
+# 15); from the archive only the objects the core calls are linked, and none of those libraries.
+option(SHELLSPH_HDF5_STATIC "Link HDF5's static archive when it is installed" ON)
+add_library(shellsph_hdf5 INTERFACE)
+find_library(SHELLSPH_HDF5_ARCHIVE NAMES libhdf5_serial.a libhdf5.a PATH_SUFFIXES hdf5/serial)
+find_library(SHELLSPH_SZIP_LIBRARY sz)
+find_package(ZLIB)
+if(SHELLSPH_HDF5_STATIC AND SHELLSPH_HDF5_ARCHIVE AND SHELLSPH_SZIP_LIBRARY AND ZLIB_FOUND)
+  target_include_directories(shellsph_hdf5 SYSTEM INTERFACE ${HDF5_C_INCLUDE_DIRS})
+  target_compile_definitions(shellsph_hdf5 INTERFACE ${HDF5_C_DEFINITIONS})
+  target_link_libraries(shellsph_hdf5 INTERFACE ${SHELLSPH_HDF5_ARCHIVE}
+    ${SHELLSPH_SZIP_LIBRARY} ZLIB::ZLIB ${CMAKE_DL_LIBS} m Threads::Threads)
+  message(STATUS "HDF5: static archive ${SHELLSPH_HDF5_ARCHIVE}")
+else()
+  target_link_libraries(shellsph_hdf5 INTERFACE hdf5::hdf5)
+  message(STATUS "HDF5: shared library (${HDF5_C_LIBRARIES})")
+endif()
 find_package(nlohmann_json 3 REQUIRED)
-find_package(Threads REQUIRED)
 
 if(SHELLSPH_GUI)
   # Qt6 widgets host the VTK view themselves (Debian's VTK Qt module is Qt5-only).

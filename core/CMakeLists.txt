@@ -1,12 +1,12 @@
-# shellsph_core: the numerics. Eigen, HDF5 and nlohmann_json only: no Qt, no VTK
-# (enforced by tests/core/include_direction test).
+# shellsph_core: the numerics. Eigen, HDF5 (shellsph_hdf5, ../CMakeLists.txt), CHOLMOD and
+# nlohmann_json only: no Qt, no VTK (enforced by tests/core/include_direction test).
 file(GLOB_RECURSE CORE_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp)
 list(FILTER CORE_SOURCES EXCLUDE REGEX "/io/gmsh_module\\.cpp$")  # the Gmsh module (below)
 add_library(shellsph_core STATIC ${CORE_SOURCES})
 target_include_directories(shellsph_core PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(shellsph_core
   PUBLIC Eigen3::Eigen Threads::Threads
-  PRIVATE shellsph_warnings hdf5::hdf5_cpp hdf5::hdf5 nlohmann_json::nlohmann_json)
+  PRIVATE shellsph_warnings shellsph_hdf5 nlohmann_json::nlohmann_json)
 # No absolute path among the core's definitions: objects then hash the same in every clone or
 # worktree and ccache shares them (the source folder is defined for tests and one ui file only).
 target_compile_definitions(shellsph_core PUBLIC SHELLSPH_VERSION="${PROJECT_VERSION}")

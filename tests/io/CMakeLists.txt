@@ -4,7 +4,7 @@ shellsph_add_qtest(NAME io_case_schema SOURCES test_case_schema.cpp LIBS shellsp
 shellsph_add_qtest(NAME io_mesh_case SOURCES test_mesh_case.cpp LIBS shellsph_core LABELS io)
 # The project test also writes foreign and damaged HDF5 files itself.
 shellsph_add_qtest(NAME io_project SOURCES test_project.cpp sample_run.hpp
-                   LIBS shellsph_core hdf5::hdf5 LABELS io)
+                   LIBS shellsph_core shellsph_hdf5 LABELS io)
 shellsph_add_qtest(NAME io_export SOURCES test_export.cpp sample_run.hpp LIBS shellsph_core Qt6::Core LABELS io)
 shellsph_add_qtest(NAME io_run_report SOURCES test_run_report.cpp sample_run.hpp LIBS shellsph_core Qt6::Core LABELS io)
 shellsph_add_qtest(NAME io_frame_fields SOURCES test_frame_fields.cpp sample_run.hpp LIBS shellsph_core LABELS io)

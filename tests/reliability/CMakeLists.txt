@@ -13,4 +13,4 @@ target_compile_definitions(reliability_hostile_cli PRIVATE SHELLSPH_EXE="$<TARGE
   SHELLSPH_TEST_HAS_GUI=$<BOOL:${SHELLSPH_GUI}>)
 add_dependencies(reliability_hostile_cli shellsph)
 shellsph_add_qtest(NAME reliability_project SOURCES test_project_integrity.cpp
-                   LIBS shellsph_core hdf5::hdf5 LABELS reliability TIMEOUT 300 ENV OMP_NUM_THREADS=1)
+                   LIBS shellsph_core shellsph_hdf5 LABELS reliability TIMEOUT 300 ENV OMP_NUM_THREADS=1)
