@@ -23,6 +23,43 @@
 namespace shellsph {
 namespace {
 
+// k = B^T D B for the strain vector (E11, E22, 2E12, K11, K22, 2K12, G1, G2) and the isotropic
+// D = diag(cm P, cb P, cs, cs), P = [1 nu 0; nu 1 0; 0 0 (1 - nu) / 2]. Written D = L L^T (per
+// block L^T = sqrt(c) [1 nu 0; 0 sqrt(1 - nu^2) 0; 0 0 sqrt((1 - nu) / 2)]), k = C^T C with
+// C = L^T B, of which only the upper triangle is multiplied and then mirrored: half the
+// multiplications of B^T (D B), the stress points' largest cost in the assembly. Where D has
+// no such factor (a negative modulus or weight, |nu| >= 1) the product is formed directly.
+void material_product(const Eigen::Matrix<double, 8, Eigen::Dynamic>& B, double cm, double cb,
+                      double cs, double nu, Eigen::MatrixXd& k) {
+  const int n = static_cast<int>(B.cols());
+  if (!(cm >= 0 && cb >= 0 && cs >= 0 && nu > -1 && nu < 1)) {
+    Eigen::Matrix<double, 8, 8> Dm = Eigen::Matrix<double, 8, 8>::Zero();
+    for (int blk = 0; blk < 2; ++blk) {
+      const double c = blk == 0 ? cm : cb;
+      const int o = 3 * blk;
+      Dm(o, o) = Dm(o + 1, o + 1) = c, Dm(o, o + 1) = Dm(o + 1, o) = c * nu,
+            Dm(o + 2, o + 2) = c * (1 - nu) / 2;
+    }
+    Dm(6, 6) = Dm(7, 7) = cs;
+    k.noalias() = B.transpose() * (Dm * B);
+    return;
+  }
+  Eigen::Matrix<double, 8, Eigen::Dynamic> C(8, n);
+  const double s = std::sqrt(1 - nu * nu), t = std::sqrt((1 - nu) / 2);
+  for (int blk = 0; blk < 2; ++blk) {
+    const double r = std::sqrt(blk == 0 ? cm : cb);
+    const int o = 3 * blk;
+    C.row(o) = r * (B.row(o) + nu * B.row(o + 1));
+    C.row(o + 1) = (r * s) * B.row(o + 1);
+    C.row(o + 2) = (r * t) * B.row(o + 2);
+  }
+  C.bottomRows<2>() = std::sqrt(cs) * B.bottomRows<2>();
+  k.resize(n, n);
+  k.triangularView<Eigen::Upper>() = C.transpose() * C;
+  for (int j = 0; j < n; ++j)
+    for (int i = 0; i < j; ++i) k(j, i) = k(i, j);
+}
+
 // Exact stiffness of the linear kernel at stress point s, k = w_s B_s^T D_s B_s on the full
 // dofs of its support particles (3 translations, then nrot rotations each), with the strain
 // vector (E11, E22, 2E12, K11, K22, 2K12, G1, G2) of kernel.cpp's linear measures. Rotation DOF
@@ -52,16 +89,8 @@ void linear_local(const shell::Tables& T, const ParticleSet& P,
       B(6, col) = n * dot(A1, r), B(7, col) = n * dot(A2, r);
     }
   }
-  Eigen::Matrix<double, 8, 8> Dm = Eigen::Matrix<double, 8, 8>::Zero();
-  const double nu = T.nu[s];
-  for (int blk = 0; blk < 2; ++blk) {
-    const double c = (blk == 0 ? T.Cm[s] : T.Cb[s]) * T.weight[s];
-    const int o = 3 * blk;
-    Dm(o, o) = Dm(o + 1, o + 1) = c, Dm(o, o + 1) = Dm(o + 1, o) = c * nu,
-          Dm(o + 2, o + 2) = c * (1 - nu) / 2;
-  }
-  Dm(6, 6) = Dm(7, 7) = T.Cs[s] * T.weight[s];
-  k.noalias() = B.transpose() * (Dm * B);
+  material_product(B, T.Cm[s] * T.weight[s], T.Cb[s] * T.weight[s], T.Cs[s] * T.weight[s], T.nu[s],
+                   k);
 }
 
 // Exact tangent of the nonlinear kernel at stress point s (consistent with kernel.cpp's
@@ -116,15 +145,7 @@ void nonlinear_local(const shell::Tables& T, const std::vector<Vec3>& x, const s
       B(6, col) = n * at1, B(7, col) = n * at2;
     }
   }
-  Eigen::Matrix<double, 8, 8> Dm = Eigen::Matrix<double, 8, 8>::Zero();
-  for (int blk = 0; blk < 2; ++blk) {
-    const double c = blk == 0 ? cm : cb;
-    const int o = 3 * blk;
-    Dm(o, o) = Dm(o + 1, o + 1) = c, Dm(o, o + 1) = Dm(o + 1, o) = c * nu,
-          Dm(o + 2, o + 2) = c * (1 - nu) / 2;
-  }
-  Dm(6, 6) = Dm(7, 7) = cs;
-  k.noalias() = B.transpose() * (Dm * B);
+  material_product(B, cm, cb, cs, nu, k);
   // Geometric part: membrane x-x, bending and shear x-rotation, director second variation.
   for (int qa = 0; qa < np; ++qa) {
     const int ja = T.nb.index[k0 + qa];
