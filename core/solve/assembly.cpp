@@ -2,6 +2,8 @@
 
 #include <algorithm>
 #include <cstdint>
+#include <stdexcept>
+#include <string>
 
 namespace shellsph::solve {
 
@@ -137,6 +139,18 @@ void Assembler::add_plain(int s, const Eigen::MatrixXd& kf, std::vector<Block>& 
       }
     }
     ob += nb;
+  }
+}
+
+void Assembler::add(int first, int last, const LocalMatrix& local) {
+  Eigen::MatrixXd k;
+  std::vector<Block> blk;
+  for (int s = first; s < last; ++s) {
+    if (has_slave_[s])
+      throw std::logic_error("Assembler::add: element " + std::to_string(s) +
+                             " couples an eliminated dof");
+    local(s, k);
+    add_plain(s, k, blk);
   }
 }
 

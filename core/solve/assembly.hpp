@@ -31,6 +31,10 @@ class Assembler {
   void set_elimination(const Elimination& e);
   // K (pattern from set_elimination, values from the local matrices).
   const UpperCsc& assemble(const LocalMatrix& local);
+  // Adds the local matrices of elements first .. last - 1 to the matrix of the last assemble,
+  // one after the other in element order; for elements whose support holds no slave (throws
+  // std::logic_error otherwise).
+  void add(int first, int last, const LocalMatrix& local);
   int colours() const { return static_cast<int>(colour_offset_.size()) - 1; }
   const UpperCsc& matrix() const { return k_; }
   // Release the matrix's memory (after the factorisation, which keeps its own copy).

@@ -93,45 +93,16 @@ bool ConstrainedSolve::setup(const std::vector<int>& sp_offset, const std::vecto
 bool ConstrainedSolve::factorise(const LocalMatrix& local, LinearSolver method, double spacing,
                                  std::string* message) {
   const int nr = rows_.size();
-  const int nfull = first_.back();
   // Row weights: weight_factor x the largest stiffness diagonal of the row's own particle's
-  // dofs that the row touches, over |c|^2 (dimensionally the row's own stiffness).
+  // dofs that the row touches, over |c|^2 (dimensionally the row's own stiffness). The diagonal
+  // is read off K assembled with the rows' weights at zero, and the rows' penalty elements are
+  // added to it after. (A pass of its own computed the local matrix of every stress point at a
+  // supported particle a second time: 9 % of the CPU of the Scordelis-Lo roof at 0.6 m.)
   weight_.assign(nr, 0.0);
-  if (mode_ == Mode::AugmentedLagrangian && nr > 0) {
-    std::vector<char> owner(first_.size() - 1, 0);
-    for (int p : rows_.owner) owner[p] = 1;
-    std::vector<double> diag(nfull, 0.0);
-    Eigen::MatrixXd k;
-    for (int s = 0; s < stress_points_; ++s) {
-      bool touches = false;
-      for (int q = elem_offset_[s]; q < elem_offset_[s + 1] && !touches; ++q)
-        touches = owner[elem_index_[q]];
-      if (!touches) continue;
-      local(s, k);
-      int off = 0;
-      for (int q = elem_offset_[s]; q < elem_offset_[s + 1]; ++q) {
-        const int j = elem_index_[q], nd = first_[j + 1] - first_[j];
-        if (owner[j])
-          for (int i = 0; i < nd; ++i) diag[first_[j] + i] += k(off + i, off + i);
-        off += nd;
-      }
-    }
-    for (int r = 0; r < nr; ++r) {
-      const int i = rows_.owner[r];
-      double c2 = 0, kd = 0;
-      for (int q = rows_.offset[r]; q < rows_.offset[r + 1]; ++q) {
-        c2 += rows_.coef[q] * rows_.coef[q];
-        if (rows_.dof[q] >= first_[i] && rows_.dof[q] < first_[i + 1])
-          kd = std::max(kd, diag[rows_.dof[q]]);
-      }
-      weight_[r] = c2 > 0 ? weight_factor * kd / c2 : 0.0;
-    }
-  }
   local_ = local;
   const double t0 = cpu_seconds();
-  const UpperCsc& K = asm_->assemble([&](int e, Eigen::MatrixXd& k) {
-    if (e < stress_points_) return local(e, k);
-    // Penalty element of row r: W c c^T on the full dofs of the row's particles.
+  // Penalty element of row r: W c c^T on the full dofs of the row's particles.
+  const LocalMatrix penalty = [&](int e, Eigen::MatrixXd& k) {
     const int r = e - stress_points_;
     int n = 0;
     for (int q = row_particles_offset_[r]; q < row_particles_offset_[r + 1]; ++q)
@@ -150,7 +121,26 @@ bool ConstrainedSolve::factorise(const LocalMatrix& local, LinearSolver method, 
       }
     }
     k.noalias() = weight_[r] * (c * c.transpose());
+  };
+  const UpperCsc& K = asm_->assemble([&](int e, Eigen::MatrixXd& k) {
+    if (e < stress_points_) return local(e, k);
+    return penalty(e, k);  // zero: the weights are not known yet
   });
+  if (mode_ == Mode::AugmentedLagrangian && nr > 0) {
+    // K's diagonal is the last entry of each column (UpperCsc); first_ numbers the full dofs,
+    // which are K's own without an elimination.
+    for (int r = 0; r < nr; ++r) {
+      const int i = rows_.owner[r];
+      double c2 = 0, kd = 0;
+      for (int q = rows_.offset[r]; q < rows_.offset[r + 1]; ++q) {
+        c2 += rows_.coef[q] * rows_.coef[q];
+        const int d = rows_.dof[q];
+        if (d >= first_[i] && d < first_[i + 1]) kd = std::max(kd, K.value[K.colptr[d + 1] - 1]);
+      }
+      weight_[r] = c2 > 0 ? weight_factor * kd / c2 : 0.0;
+    }
+    asm_->add(stress_points_, stress_points_ + nr, penalty);
+  }
   notes.clear();
   const double t1 = cpu_seconds();
   double t2 = t1;
