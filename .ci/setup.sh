@@ -16,9 +16,11 @@ packages=(
   libgl1-mesa-dri fonts-dejavu-core
   # tests: X virtual framebuffer for GL tests, benchmarks
   xvfb xauth libbenchmark-dev
-  # sparse direct solver (issue 15): CHOLMOD with METIS, an optimised BLAS (CalculiX for
-  # benchmarks/statics.py is not installed here: the script says how)
-  libsuitesparse-dev libopenblas0-serial
+  # sparse direct solver (issue 15): CHOLMOD with METIS, an optimised BLAS built for OpenMP
+  # (it takes the team of OMP_NUM_THREADS and waits passively like the core; the pthreads build
+  # would spin threads of its own beside them). CalculiX for benchmarks/statics.py is not
+  # installed here: the script says how.
+  libsuitesparse-dev libopenblas0-openmp
   # surface meshes and CAD (issue 14)
   libgmsh-dev
   # animation export (issue 16): ffmpeg encodes `shellsph render --animate` (ffprobe in tests)

@@ -6,6 +6,7 @@
 #include <cstdint>
 #include <cstdlib>
 #include <fstream>
+#include <omp.h>
 #include <sstream>
 #include <stdexcept>
 #include <suitesparse/cholmod.h>
@@ -46,6 +47,24 @@ Fingerprint fingerprint(const UpperCsc& k) {
   mix(k.colptr), mix(k.row);
   return {k.n, k.row.size(), h};
 }
+
+// While it lives, the BLAS runs on one thread unless `threaded` (an OpenMP OpenBLAS takes its
+// team size from omp_get_max_threads at every call; other BLAS builds ignore this).
+class BlasTeam {
+ public:
+  explicit BlasTeam(bool threaded) : team_(omp_get_max_threads()), one_(!threaded && team_ > 1) {
+    if (one_) omp_set_num_threads(1);
+  }
+  ~BlasTeam() {
+    if (one_) omp_set_num_threads(team_);
+  }
+  BlasTeam(const BlasTeam&) = delete;
+  BlasTeam& operator=(const BlasTeam&) = delete;
+
+ private:
+  int team_;
+  bool one_;
+};
 
 }  // namespace
 
@@ -172,6 +191,8 @@ bool SpdSolver::factorise(const UpperCsc& k, LinearSolver method) {
   failed_column_ = -1, negative_pivots_ = 0, m.use_ldl = false;
   if (method_ == LinearSolver::Direct) {
     analyse(k);
+    threaded_ = estimate_.flops >= threaded_flops;
+    const BlasTeam team(threaded_);
     cholmod_sparse a = m.header(k);
     cholmod_factorize(&a, m.L, &m.cm);
     if (m.cm.status == CHOLMOD_NOT_POSDEF || m.L->minor < m.L->n) {
@@ -209,6 +230,7 @@ void SpdSolver::solve(const std::vector<double>& b, std::vector<double>& x) {
     B.nrow = n, B.ncol = 1, B.nzmax = n, B.d = n;
     B.x = const_cast<double*>(b.data());
     B.xtype = CHOLMOD_REAL, B.dtype = CHOLMOD_DOUBLE;
+    const BlasTeam team(threaded_ && !m.use_ldl);
     cholmod_dense* X = m.use_ldl ? cholmod_solve(CHOLMOD_A, m.Ld, &B, &m.cm_ldl)
                                  : cholmod_solve(CHOLMOD_A, m.L, &B, &m.cm);
     if (!X)

@@ -6,7 +6,8 @@
 //     a model too big for the machine is refused with the estimate instead of running out.
 //   - Iterative: conjugate gradients preconditioned by an incomplete Cholesky factor (Eigen),
 //     for models whose factor does not fit.
-// Both are deterministic: the same bits for the same matrix, for any number of threads.
+// Both are deterministic: the same bits for the same matrix and number of threads, and for any
+// number of threads below `threaded_flops` (see there).
 #include <cstddef>
 #include <memory>
 #include <string>
@@ -65,6 +66,13 @@ class SpdSolver {
   // limit points (arc length) and stability checks.
   bool allow_indefinite = false;
   int negative_pivots() const { return negative_pivots_; }
+  // Factorisations of at least this many floating-point operations (the symbolic analysis's
+  // count) run the BLAS under CHOLMOD on the OpenMP team (OpenBLAS built for OpenMP follows
+  // omp_get_max_threads at each call; Debian libopenblas0-openmp); smaller ones, and the solves
+  // with them, on one thread. A team sums some products in another order than one thread, so a
+  // threaded factor agrees with one thread's to round-off, not to the bit; below about a GFlop
+  // (about 40 ms of one core here) a second thread would save too little to give that up.
+  double threaded_flops = 1e9;
   double cg_tolerance = 1e-10;
   int cg_max_iterations = 20000;
   const FactorEstimate& estimate() const { return estimate_; }
@@ -77,6 +85,7 @@ class SpdSolver {
   LinearSolver method_ = LinearSolver::Direct;
   FactorEstimate estimate_;
   int failed_column_ = -1, cg_iterations_ = 0, negative_pivots_ = 0;
+  bool threaded_ = false;  // the last factorisation ran the BLAS on the OpenMP team
   double cg_error_ = 0;
 };
 

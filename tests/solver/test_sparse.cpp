@@ -1,6 +1,7 @@
 // The SPD path of the implicit solver (core/solve/): constraints imposed by master-slave
 // elimination and by the augmented Lagrangian against a dense saddle-point solve, CHOLMOD
-// against CG, thread independence of the assembly, and the memory refusal.
+// against CG, thread independence of the assembly and of the factorisation, and the memory
+// refusal.
 #include <Eigen/Dense>
 #include <QtTest>
 #include <cmath>
@@ -112,6 +113,39 @@ Solved solve_plate(solve::LinearSolver m, int threads) {
   return out;
 }
 
+// The 7-point Laplacian of an m x m x m grid plus a small multiple of the identity (SPD),
+// upper triangle by columns, diagonal last.
+solve::UpperCsc grid_laplacian(int m) {
+  solve::UpperCsc k;
+  k.n = m * m * m;
+  k.colptr.push_back(0);
+  for (int z = 0; z < m; ++z)
+    for (int y = 0; y < m; ++y)
+      for (int x = 0; x < m; ++x) {
+        const int j = (z * m + y) * m + x;
+        for (int i : {j - m * m, j - m, j - 1})  // the neighbours numbered before j
+          if (i >= 0 && (i != j - 1 || x > 0) && (i != j - m || y > 0))
+            k.row.push_back(i), k.value.push_back(-1.0);
+        k.row.push_back(j), k.value.push_back(6.01);
+        k.colptr.push_back(static_cast<int>(k.row.size()));
+      }
+  return k;
+}
+
+std::vector<double> factor_and_solve(const solve::UpperCsc& k, int threads, double threaded_flops,
+                                     double* flops = nullptr) {
+  omp_set_num_threads(threads);
+  solve::SpdSolver s;
+  s.threaded_flops = threaded_flops;
+  std::vector<double> b(k.n), x;
+  for (int i = 0; i < k.n; ++i) b[i] = std::sin(0.01 * i + 0.5);
+  if (!s.factorise(k, solve::LinearSolver::Direct)) return {};
+  s.solve(b, x);
+  if (flops) *flops = s.estimate().flops;
+  omp_set_num_threads(1);
+  return x;
+}
+
 }  // namespace
 
 class SparseTest : public QObject {
@@ -176,6 +210,32 @@ class SparseTest : public QObject {
       if (norm(s.disc.model.particles.position[a]) < 1e-9) w_imp = d1.u[a][2];
     QVERIFY2(std::abs(w_imp / w_exp - 1) < 1e-4,
              qPrintable(QString("%1 vs %2").arg(w_imp).arg(w_exp)));
+  }
+  // The BLAS under CHOLMOD runs on the OpenMP team only for factorisations of at least
+  // SpdSolver::threaded_flops: below it the solution is the same bits for 1 and 2 threads
+  // (solver_arc_length checks a whole path of such factorisations); above it a team of 2 gives
+  // the same bits run after run and agrees with one thread to round-off (1e-12 relative, the
+  // Laplacian's condition number being about 1e3).
+  void threadedFactorisationsAgreeToRoundOff() {
+    const solve::UpperCsc k = grid_laplacian(22);  // 10,648 equations
+    double flops = 0;
+    const std::vector<double> one = factor_and_solve(k, 1, 1e9, &flops);
+    QVERIFY(!one.empty());
+    QVERIFY2(flops > 1e7 && flops < 1e9, qPrintable(QString("%1 flop").arg(flops)));
+    const std::vector<double> two_below = factor_and_solve(k, 2, 1e9);
+    const std::vector<double> two = factor_and_solve(k, 2, 0);
+    const std::vector<double> two_again = factor_and_solve(k, 2, 0);
+    QCOMPARE(two.size(), one.size());
+    double xmax = 0, diff = 0;
+    for (std::size_t i = 0; i < one.size(); ++i) {
+      QCOMPARE(two_below[i], one[i]);  // bitwise
+      QCOMPARE(two_again[i], two[i]);  // bitwise
+      xmax = std::max(xmax, std::abs(one[i]));
+      diff = std::max(diff, std::abs(two[i] - one[i]));
+    }
+    qInfo("%.3g flop; 2 threads above the threshold differ from 1 by %.3g of %.3g", flops, diff,
+          xmax);
+    QVERIFY2(diff <= 1e-12 * xmax, qPrintable(QString("%1 of %2").arg(diff).arg(xmax)));
   }
   // A factor larger than the memory allowed: Direct is refused before factorising with the
   // estimate and the alternatives; Automatic switches to CG and still converges.
