@@ -229,12 +229,12 @@ void use_huge_pages() {
 }  // namespace
 
 int main(int argc, char** argv) {
-  use_huge_pages();
   const char* threads = std::getenv("OMP_NUM_THREADS");
   const bool one_thread = threads ? threads[0] == '1' && (threads[1] == '\0' || threads[1] == ',')
                                   : sysconf(_SC_NPROCESSORS_ONLN) == 1;
   if (!one_thread && !std::getenv("OMP_WAIT_POLICY") &&
       setenv("OMP_WAIT_POLICY", "passive", 1) == 0)
     execv("/proc/self/exe", argv);
+  use_huge_pages();  // after the second start: the heap of a first start that execs is lost
   return shellsph::app::run_main(argc, argv);
 }

@@ -277,7 +277,7 @@ def part_ratio(exe, lines):
     # Scordelis-Lo roof: B vertical against -0.3024 ft (MacNeal-Harder)
     ref = -0.3024 * 0.3048
     la = load()
-    a = coarsest((1.0, 0.7, 0.5, 0.35), ours("scordelis_lo_roof.json", {"analysis.static_method": "implicit"},
+    a = coarsest((1.0, 0.7, 0.6, 0.5, 0.35), ours("scordelis_lo_roof.json", {"analysis.static_method": "implicit"},
                                              "B", ref, "m"), 0.01)
     b = coarsest((1, 2, 3, 4, 6), theirs(ccx_roof, lambda n: f"{2 * n} x {2 * n}", ref), 0.01)
     ratio_row(lines, "Scordelis-Lo B", 0.01, a, b, la)
