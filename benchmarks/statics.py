@@ -44,6 +44,9 @@ ROOT = os.path.dirname(HERE)
 CASES = os.path.join(ROOT, "cases")
 
 
+LAST_SYSTEM_CPU = 0.0
+
+
 def load():
     return os.getloadavg()[0]
 
@@ -59,15 +62,17 @@ def run_child(cmd, cwd=None, threads=1, wait=None):
     out = p.stdout.read().decode(errors="replace")
     _, status, ru = os.wait4(p.pid, 0)
     wall = time.perf_counter() - t0
+    global LAST_SYSTEM_CPU
+    LAST_SYSTEM_CPU = ru.ru_stime  # of it in the kernel (page faults, first touch of memory)
     return out, ru.ru_utime + ru.ru_stime, wall, ru.ru_maxrss * 1024.0
 
 
-def shellsph(exe, case, sets):
+def shellsph(exe, case, sets, threads=1):
     cmd = [exe, "run", case, "--json"]
     for k, v in sets.items():
         cmd += ["--set", f"{k}={v}"]
     with tempfile.TemporaryDirectory() as tmp:
-        out, cpu, wall, rss = run_child(cmd + ["-o", os.path.join(tmp, "out")])
+        out, cpu, wall, rss = run_child(cmd + ["-o", os.path.join(tmp, "out")], threads=threads)
     js = [json.loads(l) for l in out.splitlines() if l.startswith("{")]
     if not js:
         raise RuntimeError("no JSON from " + " ".join(cmd) + "\n" + out[-2000:])
@@ -183,14 +188,15 @@ def part_scaling(exe, lines):
                  "CHOLMOD's peak [MB] | load avg |")
     lines.append("|---|---|---|---|---|---|---|---|---|---|---|")
     pts = []
-    for n in (32, 45, 71, 100, 141):
-        sets = {"geometry.portion": "full", "geometry.thickness": 0.01, "analysis.static_method": "implicit",
+    def plate(n):
+        return {"geometry.portion": "full", "geometry.thickness": 0.01, "analysis.static_method": "implicit",
                 "analysis.nonlinear": "false", "discretisation.count_u": n, "discretisation.count_v": n,
                 "references": "[]", "outputs.lines": "[]",
                 "supports": '[{"edge":"x_min","type":"clamped"},{"edge":"x_max","type":"clamped"},'
                             '{"edge":"y_min","type":"clamped"},{"edge":"y_max","type":"clamped"}]'}
+    for n in (32, 45, 71, 100, 141):
         la = load()
-        js, out, cpu, wall, rss = shellsph(exe, os.path.join(CASES, "clamped_plate.json"), sets)
+        js, out, cpu, wall, rss = shellsph(exe, os.path.join(CASES, "clamped_plate.json"), plate(n))
         m = re.search(r"(\d+) equations.*?CHOLMOD.*?: ([0-9.e+]+) entries in L, ([0-9.]+ [MG]B)", out)
         eq, nnz, fac = (m.group(1), float(m.group(2)), m.group(3)) if m else ("?", 0, "?")
         ph = re.search(r"CPU: assembly ([0-9.e+-]+) s, ordering and symbolic analysis ([0-9.e+-]+) s, "
@@ -210,6 +216,15 @@ def part_scaling(exe, lines):
         mx, my = sum(xs) / len(xs), sum(ys) / len(ys)
         slope = sum((x - mx) * (y - my) for x, y in zip(xs, ys)) / sum((x - mx) ** 2 for x in xs)
         lines.append(f"\nLog-log slope of CPU time against particles ({pts[0][0]} to {pts[-1][0]}): **{slope:.2f}**.\n")
+    # The wall-time goal with the machine's two cores (the default team; the factorisation's BLAS
+    # then runs on both, core/solve/spd_solver.hpp threaded_flops).
+    la = load()
+    js, out, cpu, wall, rss = shellsph(exe, os.path.join(CASES, "clamped_plate.json"), plate(100), threads=2)
+    lines.append(f"The {js['particles']}-particle model with two threads: **{wall:.2f} s wall** including set-up "
+                 f"and output, {cpu:.2f} s CPU (of it {LAST_SYSTEM_CPU:.2f} s in the kernel: page faults and the "
+                 f"first touch of memory), {rss / 1e6:.0f} MB peak ({rss / js['particles'] / 1e3:.0f} kB per "
+                 f"particle), load average {la:.1f} before the run.\n")
+    print(lines[-1], file=sys.stderr, flush=True)
 
 
 def coarsest(levels, run, tol):
