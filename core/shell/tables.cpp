@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <exception>
 #include <sstream>
 
 #include "core/model/errors.hpp"
@@ -29,6 +30,16 @@ PointShape shape_at(const ParticleSet& P, const std::vector<int>& nbrs, const Ve
   const mls::ShapeValues v = mls::evaluate(y, support, ms, name);
   return {nbrs, v.n, v.dx, v.dy, v.condition};
 }
+
+namespace {
+// "stress point q (x, y, z)", for messages.
+std::string stress_point_name(const StressPointSet& Q, int q) {
+  std::ostringstream name;
+  name << "stress point " << q << " (" << Q.position[q][0] << ", " << Q.position[q][1] << ", "
+       << Q.position[q][2] << ")";
+  return name.str();
+}
+}  // namespace
 
 mls::Support stress_point_support(const geometry::Discretised& disc, int q, double factor) {
   const StressPointSet& Q = disc.model.stress_points;
@@ -106,28 +117,28 @@ Tables build_tables(const geometry::Discretised& disc, const MaterialSpec& mat,
   const std::size_t slots = t.nb.index.size();
   t.N.resize(slots), t.N1.resize(slots), t.N2.resize(slots);
   t.A1.resize(ns), t.A2.resize(ns), t.D.resize(ns), t.D1.resize(ns), t.D2.resize(ns);
-  t.min_condition = INFINITY, t.max_condition = 0;
   t.reference_curvature = !disc.model.flat;  // a flat model has D_alpha = 0 exactly
+  // The stress points' shape functions one by one on the OpenMP team: each writes only its own
+  // slots, and the first stress point (in order) whose moment matrix is singular is reported,
+  // whatever the team, so the tables and the message are the same for any number of threads.
+  int failed = ns;
+  std::exception_ptr failure;
+  double cmin = INFINITY, cmax = 0;
+#pragma omp parallel for schedule(dynamic, 64) reduction(min : cmin) reduction(max : cmax)
   for (int q = 0; q < ns; ++q) {
     const std::vector<int> nbrs(t.nb.index.begin() + t.nb.offset[q],
                                 t.nb.index.begin() + t.nb.offset[q + 1]);
-    std::ostringstream name;
-    name << "stress point " << q << " (" << Q.position[q][0] << ", " << Q.position[q][1] << ", "
-         << Q.position[q][2] << ")";
     PointShape sh;
     try {
       sh = shape_at(P, nbrs, Q.position[q], Q.tangent1[q], Q.tangent2[q], support[q], s.mls_order,
-                    name.str());
-    } catch (const InputError& e) {
-      std::ostringstream msg;
-      msg << "support factor " << s.support_factor << " (radius " << support[q].reach
-          << " m) is too small for MLS order " << s.mls_order << ": " << e.what()
-          << "; allowed: a support factor giving a regular moment matrix"
-          << " everywhere, e.g. the default " << default_support_factor(s.mls_order);
-      throw InputError("discretisation.support_factor", msg.str());
+                    std::string());  // named below if it fails (a name for each costs 2 us)
+    } catch (...) {
+#pragma omp critical(shellsph_build_tables_failure)
+      if (q < failed) failed = q, failure = std::current_exception();
+      continue;
     }
-    t.min_condition = std::min(t.min_condition, sh.condition);
-    t.max_condition = std::max(t.max_condition, sh.condition);
+    cmin = std::min(cmin, sh.condition);
+    cmax = std::max(cmax, sh.condition);
     Vec3 A1{0, 0, 0}, A2{0, 0, 0}, D{0, 0, 0}, D1{0, 0, 0}, D2{0, 0, 0};
     for (std::size_t k = 0; k < nbrs.size(); ++k) {
       const std::size_t slot = t.nb.offset[q] + k;
@@ -139,6 +150,23 @@ Tables build_tables(const geometry::Discretised& disc, const MaterialSpec& mat,
     }
     t.A1[q] = A1, t.A2[q] = A2, t.D[q] = D, t.D1[q] = D1, t.D2[q] = D2;
   }
+  if (failure) {
+    try {
+      const std::vector<int> nbrs(t.nb.index.begin() + t.nb.offset[failed],
+                                  t.nb.index.begin() + t.nb.offset[failed + 1]);
+      shape_at(P, nbrs, Q.position[failed], Q.tangent1[failed], Q.tangent2[failed], support[failed],
+               s.mls_order, stress_point_name(Q, failed));  // the same failure
+      std::rethrow_exception(failure);
+    } catch (const InputError& e) {
+      std::ostringstream msg;
+      msg << "support factor " << s.support_factor << " (radius " << support[failed].reach
+          << " m) is too small for MLS order " << s.mls_order << ": " << e.what()
+          << "; allowed: a support factor giving a regular moment matrix"
+          << " everywhere, e.g. the default " << default_support_factor(s.mls_order);
+      throw InputError("discretisation.support_factor", msg.str());
+    }
+  }
+  t.min_condition = cmin, t.max_condition = cmax;
   // Material constants (eq. 25-26).
   const double E = mat.youngs_modulus, nu = mat.poisson_ratio, G = E / (2 * (1 + nu));
   t.weight = Q.weight;
