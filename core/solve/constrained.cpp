@@ -22,10 +22,16 @@ std::string megabytes(double bytes) {
   return o.str();
 }
 
-// Process CPU time (s): the phases' cost in the log, meaningful with one thread.
+// Process CPU time (s) and wall time (s): the phases' cost in the log (CPU is the sum over the
+// team, the wall time what the phase took).
 double cpu_seconds() {
   timespec t{};
   clock_gettime(CLOCK_PROCESS_CPUTIME_ID, &t);
+  return static_cast<double>(t.tv_sec) + 1e-9 * static_cast<double>(t.tv_nsec);
+}
+double wall_seconds() {
+  timespec t{};
+  clock_gettime(CLOCK_MONOTONIC, &t);
   return static_cast<double>(t.tv_sec) + 1e-9 * static_cast<double>(t.tv_nsec);
 }
 
@@ -100,7 +106,7 @@ bool ConstrainedSolve::factorise(const LocalMatrix& local, LinearSolver method, 
   // supported particle a second time: 9 % of the CPU of the Scordelis-Lo roof at 0.6 m.)
   weight_.assign(nr, 0.0);
   local_ = local;
-  const double t0 = cpu_seconds();
+  const double t0 = cpu_seconds(), w0 = wall_seconds();
   // Penalty element of row r: W c c^T on the full dofs of the row's particles.
   const LocalMatrix penalty = [&](int e, Eigen::MatrixXd& k) {
     const int r = e - stress_points_;
@@ -142,13 +148,13 @@ bool ConstrainedSolve::factorise(const LocalMatrix& local, LinearSolver method, 
     asm_->add(stress_points_, stress_points_ + nr, penalty);
   }
   notes.clear();
-  const double t1 = cpu_seconds();
-  double t2 = t1;
+  const double t1 = cpu_seconds(), w1 = wall_seconds();
+  double t2 = t1, w2 = w1;
   LinearSolver use = method;
   const double avail = available_memory();
   if (use != LinearSolver::Iterative) {
     const FactorEstimate est = spd_.analyse(K);
-    t2 = cpu_seconds();
+    t2 = cpu_seconds(), w2 = wall_seconds();
     const double need = est.factor_bytes + est.work_bytes;
     if (need > available_fraction * avail) {
       const double shrink = std::sqrt(need / (available_fraction * avail));
@@ -169,7 +175,7 @@ bool ConstrainedSolve::factorise(const LocalMatrix& local, LinearSolver method, 
     }
   }
   const bool factorised = spd_.factorise(K, use);
-  const double t3 = cpu_seconds();
+  const double t3 = cpu_seconds(), w3 = wall_seconds();
   if (!factorised) {
     if (message)
       *message = "the stiffness is not positive definite on the supported dofs (equation " +
@@ -190,7 +196,8 @@ bool ConstrainedSolve::factorise(const LocalMatrix& local, LinearSolver method, 
   else
     m << "conjugate gradients, incomplete Cholesky preconditioner";
   m << "; CPU: assembly " << t1 - t0 << " s, ordering and symbolic analysis " << t2 - t1
-    << " s, factorisation " << t3 - t2 << " s";
+    << " s, factorisation " << t3 - t2 << " s; wall: " << w1 - w0 << ", " << w2 - w1 << ", "
+    << w3 - w2 << " s";
   m << "; memory: assembly pattern " << megabytes(static_cast<double>(asm_->pattern_bytes()));
   if (spd_.method() == LinearSolver::Direct)
     m << ", CHOLMOD's peak " << megabytes(spd_.peak_bytes());
