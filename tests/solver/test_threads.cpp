@@ -4,7 +4,8 @@
 //  - whole runs (frames, energies) of the quarter spherical cap under pressure, geometrically
 //    nonlinear with follower pressure and linear with fixed pressure;
 //  - the kernel's forces (f, g, pressure, strain energy) on a deformed state of a jittered plate
-//    with an odd number of particles, so that the two threads' chunks differ in size.
+//    with an odd number of particles, so that the two threads' chunks differ in size;
+//  - the MLS tables of that plate, and the error of a support too small for them.
 // Exact equality (==) is the requirement: nothing in the sums may depend on the team size.
 #include <QtTest>
 #include <omp.h>
@@ -98,6 +99,35 @@ class ThreadsTest : public QObject {
     QVERIFY(a.frames.back().displacement != a.frames.front().displacement);  // the cap moved
     QCOMPARE(a.energies.back().strain, b.energies.back().strain);
     QCOMPARE(b.energies.back().strain, c.energies.back().strain);
+  }
+
+  // The stress points' MLS tables are built on the team: the same bits for 1 and 2 threads, and
+  // a support too small for the MLS order is reported at the same (the first) stress point.
+  void tablesIdenticalForOneAndTwoThreads() {
+    omp_set_num_threads(1);
+    const Setup a = prepare(plate(true));
+    omp_set_num_threads(2);
+    const Setup b = prepare(plate(true));
+    const shell::Tables &ta = a.kernel->tables(), &tb = b.kernel->tables();
+    QVERIFY(ta.N.size() > 1000);
+    QVERIFY(ta.N == tb.N && ta.N1 == tb.N1 && ta.N2 == tb.N2);
+    QVERIFY(ta.A1 == tb.A1 && ta.A2 == tb.A2 && ta.D == tb.D && ta.D1 == tb.D1 && ta.D2 == tb.D2);
+    QCOMPARE(ta.min_condition, tb.min_condition);
+    QCOMPARE(ta.max_condition, tb.max_condition);
+    Case bad = plate(true);
+    bad.discretisation.support_factor = 1.1;  // order 2 needs about 2.6
+    std::string why[2];
+    for (int t = 1; t <= 2; ++t) {
+      omp_set_num_threads(t);
+      try {
+        prepare(bad);
+      } catch (const InputError& e) {
+        why[t - 1] = e.what();
+      }
+    }
+    omp_set_num_threads(1);
+    QVERIFY2(why[0].find("stress point ") != std::string::npos, why[0].c_str());
+    QCOMPARE(why[1], why[0]);
   }
 
   void kernelIdenticalForOneAndTwoThreads_data() {
