@@ -131,7 +131,7 @@ Tables build_tables(const geometry::Discretised& disc, const MaterialSpec& mat,
     PointShape sh;
     try {
       sh = shape_at(P, nbrs, Q.position[q], Q.tangent1[q], Q.tangent2[q], support[q], s.mls_order,
-                    std::string());  // named below if it fails (a name for each costs 2 us)
+                    std::string());  // named below, and only if it fails
     } catch (...) {
 #pragma omp critical(shellsph_build_tables_failure)
       if (q < failed) failed = q, failure = std::current_exception();

@@ -22,17 +22,18 @@ std::string megabytes(double bytes) {
   return o.str();
 }
 
-// Process CPU time (s) and wall time (s): the phases' cost in the log (CPU is the sum over the
-// team, the wall time what the phase took).
-double cpu_seconds() {
+// Seconds on a clock: the process's CPU time (CLOCK_PROCESS_CPUTIME_ID, the sum over the team)
+// or the wall time (CLOCK_MONOTONIC), for the phases' cost in the log.
+double seconds(clockid_t clock) {
   timespec t{};
-  clock_gettime(CLOCK_PROCESS_CPUTIME_ID, &t);
+  clock_gettime(clock, &t);
   return static_cast<double>(t.tv_sec) + 1e-9 * static_cast<double>(t.tv_nsec);
 }
+double cpu_seconds() {
+  return seconds(CLOCK_PROCESS_CPUTIME_ID);
+}
 double wall_seconds() {
-  timespec t{};
-  clock_gettime(CLOCK_MONOTONIC, &t);
-  return static_cast<double>(t.tv_sec) + 1e-9 * static_cast<double>(t.tv_nsec);
+  return seconds(CLOCK_MONOTONIC);
 }
 
 }  // namespace
