@@ -10,6 +10,7 @@
 
 #include "core/model/names.hpp"
 #include "core/model/vec.hpp"
+#include "core/solve/linear_solver.hpp"
 
 namespace shellsph {
 
@@ -354,7 +355,8 @@ struct AnalysisSpec {
   double tol_kinetic = 1.0e-8;   // static: kinetic / strain energy at convergence
   long max_steps = 2000000;      // static: step limit
   int load_steps = 1;            // implicit static: load increments
-  PathFollowing path_following = PathFollowing::LoadControl;  // implicit nonlinear static
+  PathFollowing path_following = PathFollowing::LoadControl;           // implicit nonlinear static
+  solve::LinearSolver linear_solver = solve::LinearSolver::Automatic;  // implicit static
   RebuildTrigger rebuild = RebuildTrigger::None;
   long rebuild_interval = 0;       // steps (Interval)
   double rebuild_threshold = 0.0;  // max |u| / spacing since last rebuild (Displacement)

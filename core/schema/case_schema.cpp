@@ -651,6 +651,13 @@ std::vector<Field> build() {
                "snap-through up to the full load")
           .when([](const Case& c, std::size_t) { return is_implicit(c) && c.analysis.nonlinear; },
                 "static_method implicit, nonlinear"));
+  add(field("analysis", "linear_solver", analysis, &AnalysisSpec::linear_solver)
+          .label("Linear solver")
+          .tip("Sparse Cholesky (direct), or conjugate gradients with an incomplete Cholesky "
+               "preconditioner (iterative: a fraction of the memory, many times the time); "
+               "automatic: direct unless its predicted factor does not fit in memory")
+          .when([](const Case& c, std::size_t) { return is_implicit(c); },
+                "static_method implicit"));
   add(field("analysis", "rebuild", analysis, &AnalysisSpec::rebuild)
           .label("Neighbour rebuild")
           .tip("When the neighbour lists and MLS tables are rebuilt"));

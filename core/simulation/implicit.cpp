@@ -478,7 +478,7 @@ int Solver::newton(double tol, int max_iterations, solve::LinearSolver method,
       m << "constraint rows: " << cs.multiplier_iterations() << " solves, violation "
         << cs.constraint_error();
       if (cs.spd().method() == solve::LinearSolver::Iterative)
-        m << "; CG " << cs.spd().cg_iterations() << " iterations, error " << cs.spd().cg_error();
+        m << "; CG " << cs.cg_iterations() << " iterations in all, error " << cs.spd().cg_error();
       rep.notes.push_back(m.str());
     }
     const auto& spd = cs.spd();

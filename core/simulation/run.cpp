@@ -458,11 +458,12 @@ class Driver {
       record_history();
     };
     const Solver::ImplicitReport rep =
-        arc_length_ ? solver_.solve_arc_length(
-                          a.path_following == PathFollowing::Riks ? Solver::ArcLength::Riks
-                                                                  : Solver::ArcLength::Crisfield,
-                          a.load_steps, a.tol_residual, 1000, report, increment)
-                    : solver_.solve_implicit(a.load_steps, a.tol_residual, 30, report);
+        arc_length_
+            ? solver_.solve_arc_length(
+                  a.path_following == PathFollowing::Riks ? Solver::ArcLength::Riks
+                                                          : Solver::ArcLength::Crisfield,
+                  a.load_steps, a.tol_residual, 1000, report, increment, a.linear_solver)
+            : solver_.solve_implicit(a.load_steps, a.tol_residual, 30, report, a.linear_solver);
     for (const std::string& n : rep.notes) log(n);
     r_.message = rep.message;
     if (!solver_.finite_state() || rep.failed) {

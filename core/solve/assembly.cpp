@@ -56,6 +56,7 @@ void Assembler::set_elimination(const Elimination& e) {
   k_ = UpperCsc{};
   k_.n = e.reduced_size();
   k_.colptr.assign(1, 0);
+  std::size_t entries = 0;
   for (int b = 0; b < np; ++b) {
     set.clear();
     if (nm(b) > 0)
@@ -68,17 +69,25 @@ void Assembler::set_elimination(const Elimination& e) {
       }
     std::sort(set.begin(), set.end());
     int start = 0;
-    for (int a : set) block_row_.push_back(a), block_start_.push_back(start), start += nm(a);
+    for (int a : set) {
+      block_row_.push_back(a), block_start_.push_back(start), start += nm(a);
+      entries += static_cast<std::size_t>(a < b ? nm(a) * nm(b) : nm(b) * (nm(b) + 1) / 2);
+    }
     block_offset_.push_back(static_cast<int>(block_row_.size()));
-    // Columns of b: every row of the blocks before it, the diagonal block's upper part.
+  }
+  // Columns of b: every row of the blocks before it, the diagonal block's upper part. Counted
+  // first: the rows are K's largest integer array (growing it by doubling left up to half of
+  // it unused: 30 MB at 10,000 particles).
+  k_.row.reserve(entries);
+  for (int b = 0; b < np; ++b)
     for (int cb = 0; cb < nm(b); ++cb) {
-      for (int a : set) {
+      for (int q = block_offset_[b]; q < block_offset_[b + 1]; ++q) {
+        const int a = block_row_[q];
         const int rows = a < b ? nm(a) : cb + 1;
         for (int ra = 0; ra < rows; ++ra) k_.row.push_back(rf[a] + ra);
       }
       k_.colptr.push_back(static_cast<int>(k_.row.size()));
     }
-  }
   k_.value.assign(k_.row.size(), 0.0);
   // Colouring: a stress point takes the lowest colour none of its particles has yet.
   std::vector<std::vector<std::uint64_t>> used(np);

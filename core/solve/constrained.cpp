@@ -36,6 +36,12 @@ double wall_seconds() {
   return seconds(CLOCK_MONOTONIC);
 }
 
+std::string format_ratio(double v) {
+  std::ostringstream o;
+  o << v;
+  return o.str();
+}
+
 }  // namespace
 
 bool ConstrainedSolve::setup(const std::vector<int>& sp_offset, const std::vector<int>& sp_index,
@@ -133,6 +139,49 @@ bool ConstrainedSolve::factorise(const LocalMatrix& local, LinearSolver method, 
     if (e < stress_points_) return local(e, k);
     return penalty(e, k);  // zero: the weights are not known yet
   });
+  notes.clear();
+  const double t1 = cpu_seconds(), w1 = wall_seconds();
+  double t2 = t1, w2 = w1;
+  LinearSolver use = method;
+  const double avail = available_fraction * available_memory();
+  if (use != LinearSolver::Iterative) {
+    const FactorEstimate est = spd_.analyse(K);
+    t2 = cpu_seconds(), w2 = wall_seconds();
+    const double need = est.factor_bytes + est.work_bytes;
+    if (need > avail) {
+      const double shrink = std::sqrt(need / avail);
+      std::ostringstream m;
+      m << "the Cholesky factor needs an estimated " << megabytes(need)
+        << " (symbolic analysis: " << K.n << " equations, " << est.nnz << " entries of L) but "
+        << megabytes(avail) << " may be used (" << 100 * available_fraction
+        << " % of the memory available); use analysis.linear_solver = iterative (conjugate "
+           "gradients: "
+        << megabytes(SpdSolver::iterative_bytes(K)) << "), or a model about " << shrink
+        << " x coarser (discretisation.spacing >= " << spacing * shrink << " m)";
+      if (use == LinearSolver::Direct) {
+        if (message) *message = m.str();
+        return false;
+      }
+      notes.push_back(m.str() + ": solving iteratively");
+      use = LinearSolver::Iterative;
+    } else {
+      use = LinearSolver::Direct;
+    }
+  }
+  if (use == LinearSolver::Iterative && SpdSolver::iterative_bytes(K) > avail) {
+    const double need = SpdSolver::iterative_bytes(K);
+    if (message)
+      *message = "the iterative solver needs an estimated " + megabytes(need) +
+                 " beyond the stiffness (" + megabytes(static_cast<double>(K.bytes())) + ") but " +
+                 megabytes(avail) + " may be used (" + format_ratio(100 * available_fraction) +
+                 " % of the memory available): use a model about " +
+                 format_ratio(std::sqrt(need / avail)) + " x coarser (discretisation.spacing >= " +
+                 format_ratio(spacing * std::sqrt(need / avail)) + " m)";
+    return false;
+  }
+  // The rows' penalty elements, weighted for the solver that will take K (after the choice:
+  // the symbolic analysis reads only the pattern, which the zero weights already have).
+  const double factor = use == LinearSolver::Iterative ? iterative_weight_factor : weight_factor;
   if (mode_ == Mode::AugmentedLagrangian && nr > 0) {
     // K's diagonal is the last entry of each column (UpperCsc); first_ numbers the full dofs,
     // which are K's own without an elimination.
@@ -144,36 +193,9 @@ bool ConstrainedSolve::factorise(const LocalMatrix& local, LinearSolver method, 
         const int d = rows_.dof[q];
         if (d >= first_[i] && d < first_[i + 1]) kd = std::max(kd, K.value[K.colptr[d + 1] - 1]);
       }
-      weight_[r] = c2 > 0 ? weight_factor * kd / c2 : 0.0;
+      weight_[r] = c2 > 0 ? factor * kd / c2 : 0.0;
     }
     asm_->add(stress_points_, stress_points_ + nr, penalty);
-  }
-  notes.clear();
-  const double t1 = cpu_seconds(), w1 = wall_seconds();
-  double t2 = t1, w2 = w1;
-  LinearSolver use = method;
-  const double avail = available_memory();
-  if (use != LinearSolver::Iterative) {
-    const FactorEstimate est = spd_.analyse(K);
-    t2 = cpu_seconds(), w2 = wall_seconds();
-    const double need = est.factor_bytes + est.work_bytes;
-    if (need > available_fraction * avail) {
-      const double shrink = std::sqrt(need / (available_fraction * avail));
-      std::ostringstream m;
-      m << "the Cholesky factor needs an estimated " << megabytes(need)
-        << " (symbolic analysis: " << K.n << " equations, " << est.nnz << " entries of L) but "
-        << megabytes(avail)
-        << " are available; use analysis.linear_solver = iterative, or a model about " << shrink
-        << " x coarser (discretisation.spacing >= " << spacing * shrink << " m)";
-      if (use == LinearSolver::Direct) {
-        if (message) *message = m.str();
-        return false;
-      }
-      notes.push_back(m.str() + ": solving iteratively");
-      use = LinearSolver::Iterative;
-    } else {
-      use = LinearSolver::Direct;
-    }
   }
   const bool factorised = spd_.factorise(K, use);
   const double t3 = cpu_seconds(), w3 = wall_seconds();
@@ -195,7 +217,8 @@ bool ConstrainedSolve::factorise(const LocalMatrix& local, LinearSolver method, 
     m << "CHOLMOD supernodal Cholesky (METIS): " << spd_.estimate().nnz << " entries in L, "
       << megabytes(spd_.estimate().factor_bytes) << ", " << spd_.estimate().flops / 1e9 << " GFlop";
   else
-    m << "conjugate gradients, incomplete Cholesky preconditioner";
+    m << "conjugate gradients, incomplete Cholesky IC(0) preconditioner (diagonal shift "
+      << spd_.cg_shift() << "), " << megabytes(spd_.peak_bytes());
   m << "; CPU: assembly " << t1 - t0 << " s, ordering and symbolic analysis " << t2 - t1
     << " s, factorisation " << t3 - t2 << " s; wall: " << w1 - w0 << ", " << w2 - w1 << ", "
     << w3 - w2 << " s";
@@ -222,7 +245,7 @@ void ConstrainedSolve::apply_ct(const std::vector<double>& v, std::vector<double
 
 void ConstrainedSolve::solve(const std::vector<double>& r, const std::vector<double>& g,
                              std::vector<double>& dq) {
-  al_iterations_ = 0, al_error_ = 0;
+  al_iterations_ = 0, al_error_ = 0, cg_iterations_ = 0;
   if (mode_ == Mode::Elimination) {
     // dq = T x + p, p = [C_s^-1 g; 0] the particular part, T^T K T x = T^T (r - K p).
     xm_.assign(elim_.reduced_size(), 0.0);
@@ -247,6 +270,7 @@ void ConstrainedSolve::solve(const std::vector<double>& r, const std::vector<dou
     }
     elim_.reduce(rhs_, rm_);
     spd_.solve(rm_, xm_);
+    cg_iterations_ = spd_.cg_iterations();
     elim_.expand(xm_, &g, dq);
     return;
   }
@@ -263,8 +287,12 @@ void ConstrainedSolve::solve(const std::vector<double>& r, const std::vector<dou
       apply_ct(v, ctv_);
       for (std::size_t d = 0; d < r.size(); ++d) rhs_[d] += ctv_[d];
     }
-    spd_.solve(rhs_, dq);
-    ++al_iterations_;
+    // CG: the early multiplier solves need only a fraction of the accuracy of the last ones
+    // (inexact augmented Lagrangian): a hundredth of the last violation, at least the solver's
+    // own tolerance, at most 1e-4.
+    const double tol = it == 0 ? 1e-4 : std::clamp(0.01 * prev, spd_.cg_tolerance, 1e-4);
+    spd_.solve(rhs_, dq, it > 0, tol);
+    ++al_iterations_, cg_iterations_ += spd_.cg_iterations();
     if (nr == 0) return;
     apply_c(dq, cx_);
     // Violation relative to the size of the step on the rows (or to g).

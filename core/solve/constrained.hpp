@@ -28,7 +28,12 @@ namespace shellsph::solve {
 class ConstrainedSolve {
  public:
   enum class Mode { Elimination, AugmentedLagrangian };
-  double weight_factor = 1e4;
+  // Augmented Lagrangian row weights over the row's own stiffness. For the direct solver large
+  // (the multiplier iteration converges in two or three solves with the one factor); for CG
+  // small, since the weight enters K's condition number: on the 32 x 32 thin plate (1,024
+  // particles, 620 rows) 1e4 left CG at a residual of 27 after 20,000 iterations, 10 needed 139
+  // iterations over twelve warm-started multiplier solves (100: 385, 1: 420).
+  double weight_factor = 1e4, iterative_weight_factor = 10;
   std::optional<Mode> force_mode;   // tests: this mode whatever the cost
   double available_fraction = 0.9;  // share of the available memory the factor may take
   ConstrainedSolve() = default;
@@ -55,6 +60,7 @@ class ConstrainedSolve {
   int equations() const { return asm_ ? asm_->matrix().n : 0; }
   int colours() const { return asm_ ? asm_->colours() : 0; }
   int multiplier_iterations() const { return al_iterations_; }
+  int cg_iterations() const { return cg_iterations_; }  // CG: over the last solve's solves
   double constraint_error() const { return al_error_; }
   std::vector<std::string> notes;  // one-line description of the last factorisation
 
@@ -69,7 +75,7 @@ class ConstrainedSolve {
   std::unique_ptr<Assembler> asm_;
   int stress_points_ = 0;
   SpdSolver spd_;
-  int al_iterations_ = 0;
+  int al_iterations_ = 0, cg_iterations_ = 0;
   double al_error_ = 0;
   std::vector<double> rm_, xm_, mu_, cx_, ctv_, rhs_, p_;
   LocalMatrix local_;  // of the last factorisation (the particular part's K p)

@@ -1,7 +1,6 @@
 #include "core/solve/spd_solver.hpp"
 
-#include <Eigen/IterativeLinearSolvers>
-#include <Eigen/SparseCore>
+#include <algorithm>
 #include <cmath>
 #include <cstdint>
 #include <cstdlib>
@@ -66,6 +65,52 @@ class BlasTeam {
   bool one_;
 };
 
+// y = A x, A symmetric given by its upper triangle (UpperCsc): each stored entry acts twice
+// except the diagonal. One thread, in column order: the same bits for any team.
+void symmetric_product(const UpperCsc& a, const double* x, double* y) {
+  std::fill(y, y + a.n, 0.0);
+  for (int j = 0; j < a.n; ++j) {
+    const int end = a.colptr[j + 1] - 1;  // the diagonal
+    const double xj = x[j];
+    double yj = a.value[end] * xj;
+    for (int p = a.colptr[j]; p < end; ++p) {
+      const int i = a.row[p];
+      y[i] += a.value[p] * xj;
+      yj += a.value[p] * x[i];
+    }
+    y[j] += yj;
+  }
+}
+
+// Incomplete Cholesky without fill of the scaled matrix S A S (S = diag(A)^-1/2, unit
+// diagonal) plus shift x I: U^T U on A's upper pattern, U's values in u (rounded to single
+// precision as they are computed, and used rounded: M = S^-1 U^T U S^-1 is then exactly SPD;
+// only the preconditioner is single, the products with K and CG's vectors are double). Column j of
+// U from U_ij = (a_ij - sum_{k<i} U_ki U_kj) / U_ii over the pattern (w holds column j as it is
+// computed, zero elsewhere). Returns the first column whose pivot is not positive, or -1.
+int incomplete_cholesky(const UpperCsc& a, const std::vector<double>& s, double shift,
+                        std::vector<float>& u, std::vector<double>& w) {
+  u.resize(a.value.size());
+  w.assign(a.n, 0.0);
+  for (int j = 0; j < a.n; ++j) {
+    const int begin = a.colptr[j], end = a.colptr[j + 1] - 1;
+    double d = a.value[end] * s[j] * s[j] + shift;
+    for (int p = begin; p < end; ++p) {
+      const int i = a.row[p];
+      double v = a.value[p] * s[i] * s[j];
+      const int ie = a.colptr[i + 1] - 1;
+      for (int q = a.colptr[i]; q < ie; ++q) v -= u[q] * w[a.row[q]];
+      v /= u[ie];
+      u[p] = static_cast<float>(v), w[i] = u[p];
+      d -= w[i] * w[i];
+    }
+    for (int p = begin; p < end; ++p) w[a.row[p]] = 0.0;
+    if (!(d > 1e-12)) return j;  // also NaN
+    u[end] = static_cast<float>(std::sqrt(d));
+  }
+  return -1;
+}
+
 }  // namespace
 
 struct SpdSolver::Impl {
@@ -77,11 +122,28 @@ struct SpdSolver::Impl {
   cholmod_factor* Ld = nullptr;
   Fingerprint ld_pattern;
   bool use_ldl = false;
-  // Iterative
-  Eigen::SparseMatrix<double> A;
-  std::unique_ptr<Eigen::ConjugateGradient<Eigen::SparseMatrix<double>, Eigen::Upper,
-                                           Eigen::IncompleteCholesky<double, Eigen::Upper>>>
-      cg;
+  // Iterative: the matrix (the caller's), S = diag(K)^-1/2, U (IC(0) of S K S), CG's vectors
+  const UpperCsc* K = nullptr;
+  std::vector<double> scale, r, z, p, q;
+  std::vector<float> u;  // in single precision: half the bytes to stream per iteration
+  // z = M^-1 r with M = S^-1 U^T U S^-1: z = S U^-1 U^-T S r (t: work, overwritten).
+  void precondition(const double* rv, double* zv) {
+    const UpperCsc& a = *K;
+    const int n = a.n;
+    for (int j = 0; j < n; ++j) {  // U^T y = S r, column j of U is row j of U^T
+      double v = rv[j] * scale[j];
+      const int end = a.colptr[j + 1] - 1;
+      for (int k = a.colptr[j]; k < end; ++k) v -= u[k] * zv[a.row[k]];
+      zv[j] = v / u[end];
+    }
+    for (int j = n - 1; j >= 0; --j) {  // U x = y, by columns from the last
+      const int end = a.colptr[j + 1] - 1;
+      const double xj = zv[j] / u[end];
+      zv[j] = xj;
+      for (int k = a.colptr[j]; k < end; ++k) zv[a.row[k]] -= u[k] * xj;
+    }
+    for (int j = 0; j < n; ++j) zv[j] *= scale[j];
+  }
   Impl() {
     cholmod_start(&cm);
     cm.nmethods = 1;
@@ -208,20 +270,37 @@ bool SpdSolver::factorise(const UpperCsc& k, LinearSolver method) {
                                std::to_string(m.cm.status) + ")");
     return true;
   }
-  m.A = Eigen::Map<const Eigen::SparseMatrix<double>>(
-      k.n, k.n, static_cast<int>(k.row.size()), k.colptr.data(), k.row.data(), k.value.data());
-  m.cg = std::make_unique<std::remove_reference_t<decltype(*m.cg)>>();
-  m.cg->setTolerance(cg_tolerance);
-  m.cg->setMaxIterations(cg_max_iterations);
-  m.cg->compute(m.A);
-  if (m.cg->info() != Eigen::Success) {
-    failed_column_ = 0;
-    return false;
+  // Iterative: IC(0) of the scaled matrix, the shift raised from zero (1e-3, doubling, up to 1)
+  // while a pivot breaks down; a matrix with a non-positive diagonal is not positive definite.
+  m.K = &k;
+  m.scale.resize(k.n);
+  for (int j = 0; j < k.n; ++j) {
+    const double d = k.value[k.colptr[j + 1] - 1];
+    if (!(d > 0)) {
+      failed_column_ = j;
+      return false;
+    }
+    m.scale[j] = 1.0 / std::sqrt(d);
+  }
+  cg_shift_ = 0;
+  for (;;) {
+    const int bad = incomplete_cholesky(k, m.scale, cg_shift_, m.u, m.z);
+    if (bad < 0) break;
+    if (cg_shift_ >= 1.0) {
+      failed_column_ = bad;
+      return false;
+    }
+    cg_shift_ = cg_shift_ == 0 ? 1e-3 : 2 * cg_shift_;
   }
   return true;
 }
 
-void SpdSolver::solve(const std::vector<double>& b, std::vector<double>& x) {
+double SpdSolver::iterative_bytes(const UpperCsc& k) {
+  return static_cast<double>(k.value.size()) * sizeof(float) + 7.0 * k.n * sizeof(double);
+}
+
+void SpdSolver::solve(const std::vector<double>& b, std::vector<double>& x, bool warm_start,
+                      double tolerance) {
   Impl& m = *impl_;
   const int n = static_cast<int>(b.size());
   x.resize(n);
@@ -240,16 +319,67 @@ void SpdSolver::solve(const std::vector<double>& b, std::vector<double>& x) {
     cholmod_free_dense(&X, &m.cm);
     return;
   }
-  const Eigen::Map<const Eigen::VectorXd> bv(b.data(), n);
-  Eigen::VectorXd xv = m.cg->solve(bv);
-  cg_iterations_ = static_cast<int>(m.cg->iterations());
-  cg_error_ = m.cg->error();
-  std::copy(xv.data(), xv.data() + n, x.begin());
+  // Preconditioned conjugate gradients, residual recomputed from x every 50 iterations (the
+  // recurrence drifts from the true residual over thousands of steps).
+  std::vector<double>& r = m.r;
+  std::vector<double>&z = m.z, &p = m.p, &q = m.q;
+  r.resize(n), z.resize(n), p.resize(n), q.resize(n);
+  double bnorm = 0;
+  for (double v : b) bnorm += v * v;
+  bnorm = std::sqrt(bnorm);
+  cg_iterations_ = 0, cg_error_ = 0;
+  if (!warm_start || static_cast<int>(x.size()) != n || !(bnorm > 0)) x.assign(n, 0.0);
+  if (!(bnorm > 0)) return;
+  for (double v : x)
+    if (!std::isfinite(v)) {
+      x.assign(n, 0.0);
+      break;
+    }
+  auto residual = [&] {
+    symmetric_product(*m.K, x.data(), q.data());
+    double rr = 0;
+    for (int i = 0; i < n; ++i) r[i] = b[i] - q[i], rr += r[i] * r[i];
+    return std::sqrt(rr);
+  };
+  double rnorm = residual();
+  m.precondition(r.data(), z.data());
+  p = z;
+  double rz = 0;
+  for (int i = 0; i < n; ++i) rz += r[i] * z[i];
+  const double tol = tolerance > 0 ? tolerance : cg_tolerance;
+  cg_target_ = tol;
+  while (rnorm > tol * bnorm && cg_iterations_ < cg_max_iterations) {
+    symmetric_product(*m.K, p.data(), q.data());
+    double pq = 0;
+    for (int i = 0; i < n; ++i) pq += p[i] * q[i];
+    if (!(pq > 0)) break;  // not positive definite along p (or NaN): stop, reported by the error
+    const double alpha = rz / pq;
+    for (int i = 0; i < n; ++i) x[i] += alpha * p[i];
+    ++cg_iterations_;
+    if (cg_iterations_ % 50 == 0) {
+      rnorm = residual();
+    } else {
+      double rr = 0;
+      for (int i = 0; i < n; ++i) r[i] -= alpha * q[i], rr += r[i] * r[i];
+      rnorm = std::sqrt(rr);
+    }
+    m.precondition(r.data(), z.data());
+    double rz_new = 0;
+    for (int i = 0; i < n; ++i) rz_new += r[i] * z[i];
+    const double beta = rz_new / rz;
+    rz = rz_new;
+    for (int i = 0; i < n; ++i) p[i] = z[i] + beta * p[i];
+  }
+  cg_error_ = rnorm / bnorm;
 }
 
 double SpdSolver::peak_bytes() const {
   if (method_ == LinearSolver::Direct) return static_cast<double>(impl_->cm.memory_usage);
-  return static_cast<double>(impl_->A.nonZeros()) * 12.0 * 2;
+  const Impl& m = *impl_;
+  return static_cast<double>(m.u.capacity()) * sizeof(float) +
+         static_cast<double>(m.scale.capacity() + m.r.capacity() + m.z.capacity() + m.p.capacity() +
+                             m.q.capacity()) *
+             sizeof(double);
 }
 
 }  // namespace shellsph::solve

@@ -4,14 +4,18 @@
 //   - Direct: CHOLMOD's supernodal Cholesky L L^T with a METIS nested-dissection ordering. The
 //     symbolic analysis predicts the factor's memory before anything numerical is allocated, so
 //     a model too big for the machine is refused with the estimate instead of running out.
-//   - Iterative: conjugate gradients preconditioned by an incomplete Cholesky factor (Eigen),
-//     for models whose factor does not fit.
+//   - Iterative: conjugate gradients preconditioned by an incomplete Cholesky factor without
+//     fill (IC(0) of the Jacobi-scaled matrix on K's own pattern, a diagonal shift where a pivot
+//     breaks down), for models whose factor does not fit: it needs K's values once more and
+//     seven vectors (iterative_bytes), against the factor's several times K.
 // Both are deterministic: the same bits for the same matrix and number of threads, and for any
-// number of threads below `threaded_flops` (see there).
+// number of threads below `threaded_flops` (see there); CG runs on one thread.
 #include <cstddef>
 #include <memory>
 #include <string>
 #include <vector>
+
+#include "core/solve/linear_solver.hpp"
 
 namespace shellsph::solve {
 
@@ -27,8 +31,6 @@ struct UpperCsc {
            value.capacity() * sizeof(double);
   }
 };
-
-enum class LinearSolver { Automatic, Direct, Iterative };
 
 struct FactorEstimate {
   double factor_bytes = 0;  // numerical factor and its integer structure
@@ -53,13 +55,23 @@ class SpdSolver {
   FactorEstimate analyse(const UpperCsc& k);
   // Numerical factorisation (direct) or preconditioner set-up (iterative). Returns false when
   // the matrix is not positive definite; `failed_column` is then the first bad column.
+  // Iterative keeps a pointer to `k` for its products: k must stay unchanged while it solves.
   bool factorise(const UpperCsc& k, LinearSolver method);
-  // x = K^-1 b with the last factorisation. Iterative: CG to `cg_tolerance` relative residual.
-  void solve(const std::vector<double>& b, std::vector<double>& x);
+  // x = K^-1 b with the last factorisation. Iterative: CG to the relative residual `tolerance`
+  // (0: cg_tolerance), from zero, or with `warm_start` from x as given (the multiplier
+  // iteration's right-hand sides differ little from one solve to the next); cg_converged()
+  // tells whether it got there. Direct ignores both.
+  void solve(const std::vector<double>& b, std::vector<double>& x, bool warm_start = false,
+             double tolerance = 0);
+  // Bytes the iterative solver allocates for k beyond k itself (the preconditioner's values
+  // and the vectors of CG), known before it is set up.
+  static double iterative_bytes(const UpperCsc& k);
   int failed_column() const { return failed_column_; }
   LinearSolver method() const { return method_; }
   int cg_iterations() const { return cg_iterations_; }
   double cg_error() const { return cg_error_; }
+  bool cg_converged() const { return cg_error_ <= cg_target_; }
+  double cg_shift() const { return cg_shift_; }  // the preconditioner's diagonal shift
   // Direct: a matrix that is not positive definite is factorised L D L^T (simplicial, no
   // pivoting, same ordering) instead of refused; negative_pivots() then counts the negative
   // entries of D (Sylvester: the number of negative eigenvalues). For path following through
@@ -86,7 +98,7 @@ class SpdSolver {
   FactorEstimate estimate_;
   int failed_column_ = -1, cg_iterations_ = 0, negative_pivots_ = 0;
   bool threaded_ = false;  // the last factorisation ran the BLAS on the OpenMP team
-  double cg_error_ = 0;
+  double cg_error_ = 0, cg_shift_ = 0, cg_target_ = 0;
 };
 
 }  // namespace shellsph::solve

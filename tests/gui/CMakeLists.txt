@@ -1,7 +1,7 @@
 # Desktop GUI tests (Qt Test). GL tests run under xvfb-run (QOpenGLWidget needs a display);
 # the property/undo logic test runs under the offscreen platform.
 shellsph_add_qtest(NAME test_gui_properties SOURCES test_gui_properties.cpp
-  LIBS shellsph_desktop TIMEOUT 60 LABELS gui)
+  LIBS shellsph_desktop TIMEOUT 60 LABELS gui ENV SHELLSPH_SCREENSHOT_DIR=${CMAKE_CURRENT_BINARY_DIR})
 shellsph_add_qtest(NAME test_gui_window SOURCES test_gui_window.cpp gui_test_support.cpp
   LIBS shellsph_desktop GL TIMEOUT 900 LABELS gui
   ENV SHELLSPH_SCREENSHOT_DIR=${CMAKE_CURRENT_BINARY_DIR})

@@ -1,4 +1,5 @@
 // Property model, typed entry, undo/redo with merging, modified state. No GL: offscreen.
+#include <QDir>
 #include <QLineEdit>
 #include <QSignalSpy>
 #include <QSpinBox>
@@ -68,6 +69,26 @@ class TestGuiProperties : public QObject {
     const auto s = properties_for(c, {Section::Supports, NodeKind::Support, 0});
     QVERIFY(has(s, "supports.0.type") && has(s, "supports.0.edge"));
     QVERIFY(!has(s, "supports.0.velocity"));
+  }
+
+  // The implicit method's linear solver (analysis.linear_solver) is a choice of the three
+  // solvers, in the Analysis panel of an implicit static case only; the panel is saved as
+  // gui_analysis_linear_solver.png to be looked at.
+  void implicitAnalysisOffersTheLinearSolver() {
+    Case c = default_case();
+    c.analysis.type = AnalysisType::Static, c.analysis.static_method = StaticMethod::Implicit;
+    QVERIFY(has(properties_for(c, kAnalysis), "analysis.linear_solver"));
+    const Property p = find_property(c, "analysis.linear_solver");
+    QCOMPARE(p.choice_labels.size(), 3);
+    QVERIFY(p.choice_labels.contains("Iterative (conjugate gradients)"));
+    PropertyEditor editor;
+    editor.resize(420, 640);
+    editor.show(c, kAnalysis);
+    QVERIFY(editor.editorFor("analysis.linear_solver"));
+    const QString dir = qEnvironmentVariable("SHELLSPH_SCREENSHOT_DIR", QDir::currentPath());
+    QVERIFY(editor.grab().save(QDir(dir).filePath("gui_analysis_linear_solver.png")));
+    c.analysis.static_method = StaticMethod::KineticDamping;
+    QVERIFY(!has(properties_for(c, kAnalysis), "analysis.linear_solver"));
   }
 
   // A surface-file geometry shows the file (with a chooser in the editor), its unit and options,

@@ -62,6 +62,7 @@ Case all_fields_case() {
                 12345,
                 7,
                 PathFollowing::Riks,
+                solve::LinearSolver::Iterative,
                 RebuildTrigger::Displacement,
                 100,
                 0.25,

@@ -7,6 +7,7 @@
 #include <QProcess>
 #include <QTemporaryDir>
 #include <QtTest/QtTest>
+#include <cmath>
 
 namespace {
 
@@ -64,6 +65,9 @@ class TestCliRun : public QObject {
     QTest::newRow("no input") << QStringList{} << "no case given";
     QTest::newRow("unknown option") << QStringList{plate, "--fast"} << "unknown option '--fast'";
     QTest::newRow("set without value") << QStringList{plate, "--set"} << "--set needs a value";
+    QTest::newRow("linear solver") << QStringList{plate, "--set", "analysis.static_method=implicit",
+                                                  "--set", "analysis.linear_solver=cg"}
+                                   << "analysis.linear_solver: 'cg'";
   }
 
   void bad_input_names_the_field() {
@@ -105,6 +109,36 @@ class TestCliRun : public QObject {
     const Outcome finer = shellsph(QStringList{"run"} + kQuickPlate + QStringList{"--json"});
     QVERIFY2(coarse.exit_code == 0 && finer.exit_code == 0, qPrintable(coarse.err + finer.err));
     QVERIFY(finer.json["particles"].toInt() > coarse.json["particles"].toInt());
+  }
+
+  // analysis.linear_solver from the command line: the iterative solver (CG) gives the direct
+  // solver's deflection to 1e-7 relative (CG stops at a residual of 1e-10 of the load; the
+  // deflection's condition is far better than K's), on the flat clamped plate and on the
+  // Scordelis-Lo roof (curved: membrane and bending coupled), and the log says which ran.
+  void linear_solver_is_chosen_in_the_case_data() {
+    QTest::addColumn<QStringList>("model");
+    QTest::addColumn<QString>("probe");
+    QTest::newRow("clamped plate") << kQuickPlate << "centre";
+    QTest::newRow("Scordelis-Lo roof") << QStringList{kCases + "scordelis_lo_roof.json"} << "B";
+  }
+  void linear_solver_is_chosen_in_the_case() {
+    QFETCH(QStringList, model);
+    QFETCH(QString, probe);
+    const QStringList implicit = model + QStringList{"--set", "analysis.static_method=implicit",
+                                                     "--set", "analysis.nonlinear=false", "--json"};
+    const Outcome direct = shellsph(QStringList{"run"} + implicit +
+                                    QStringList{"--set", "analysis.linear_solver=direct"});
+    const Outcome cg = shellsph(QStringList{"run"} + implicit +
+                                QStringList{"--set", "analysis.linear_solver=iterative"});
+    QVERIFY2(direct.exit_code == 0 && cg.exit_code == 0, qPrintable(direct.err + cg.err));
+    QVERIFY2((direct.out + direct.err).contains("CHOLMOD supernodal Cholesky"),
+             qPrintable(direct.err));
+    QVERIFY2((cg.out + cg.err).contains("conjugate gradients"), qPrintable(cg.err));
+    const double wd =
+        direct.json["probes"].toObject()[probe].toObject()["u"].toArray()[2].toDouble();
+    const double wc = cg.json["probes"].toObject()[probe].toObject()["u"].toArray()[2].toDouble();
+    QVERIFY2(std::abs(wd) > 1e-9, qPrintable(QString::number(wd)));  // a deflection, not zero
+    QVERIFY2(std::abs(wc / wd - 1) < 1e-7, qPrintable(QString("%1 vs %2").arg(wc).arg(wd)));
   }
 
   void project_round_trip_through_the_command_line() {

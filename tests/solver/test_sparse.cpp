@@ -181,19 +181,22 @@ class SparseTest : public QObject {
     }
   }
   // Linear thin plate with clamped (translation and rotation rows) and symmetry edges: the
-  // CHOLMOD solution is the same bits for 1 and 2 threads, CG reaches it to its tolerance, and
+  // CHOLMOD solution is the same bits for 1 and 2 threads, so is CG's, CG reaches CHOLMOD's to
+  // its tolerance, and
   // the explicit quasi-static solution of the same discretisation agrees (independent path).
   void plateDirectIterativeThreads() {
     const Solved d1 = solve_plate(solve::LinearSolver::Direct, 1);
     const Solved d2 = solve_plate(solve::LinearSolver::Direct, 2);
     const Solved it = solve_plate(solve::LinearSolver::Iterative, 1);
+    const Solved it2 = solve_plate(solve::LinearSolver::Iterative, 2);
     QVERIFY2(d1.rep.converged, d1.rep.message.c_str());
     QCOMPARE(d1.rep.solver, std::string("cholmod"));
     QCOMPARE(it.rep.solver, std::string("cg"));
     QVERIFY2(it.rep.converged, it.rep.message.c_str());
     double umax = 0, diff_it = 0;
     for (std::size_t a = 0; a < d1.u.size(); ++a) {
-      for (int c = 0; c < 3; ++c) QCOMPARE(d1.u[a][c], d2.u[a][c]);  // bitwise
+      for (int c = 0; c < 3; ++c) QCOMPARE(d1.u[a][c], d2.u[a][c]);   // bitwise
+      for (int c = 0; c < 3; ++c) QCOMPARE(it.u[a][c], it2.u[a][c]);  // bitwise: CG on one thread
       umax = std::max(umax, norm(d1.u[a]));
       diff_it = std::max(diff_it, norm(d1.u[a] - it.u[a]));
     }
@@ -238,19 +241,37 @@ class SparseTest : public QObject {
     QVERIFY2(diff <= 1e-12 * xmax, qPrintable(QString("%1 of %2").arg(diff).arg(xmax)));
   }
   // A factor larger than the memory allowed: Direct is refused before factorising with the
-  // estimate and the alternatives; Automatic switches to CG and still converges.
+  // estimate and the alternatives (the case field that selects CG, with CG's own estimate);
+  // Automatic switches to CG and still converges when CG fits (the limit at a third of the
+  // factor's estimate: CG needs K's values in single precision and seven vectors, a few times
+  // less on this model); when not even CG fits, Automatic is refused with CG's estimate.
   void memoryRefusal() {
+    const Solved free_run = solve_plate(solve::LinearSolver::Automatic, 1);
+    QCOMPARE(free_run.rep.solver, std::string("cholmod"));
+    const double factor = free_run.rep.factor_bytes;
+    QVERIFY(factor > 0);
     qputenv("SHELLSPH_MEMORY_LIMIT", "200000");  // 0.2 MB
     const Solved d = solve_plate(solve::LinearSolver::Direct, 1);
     QVERIFY(d.rep.failed);
     QVERIFY2(d.rep.message.find("estimated") != std::string::npos, d.rep.message.c_str());
-    QVERIFY2(d.rep.message.find("iterative") != std::string::npos, d.rep.message.c_str());
+    QVERIFY2(d.rep.message.find("analysis.linear_solver = iterative") != std::string::npos,
+             d.rep.message.c_str());
     QVERIFY2(d.rep.message.find("discretisation.spacing") != std::string::npos,
              d.rep.message.c_str());
+    const Solved none = solve_plate(solve::LinearSolver::Automatic, 1);
+    QVERIFY(none.rep.failed);
+    QVERIFY2(none.rep.message.find("the iterative solver needs an estimated") != std::string::npos,
+             none.rep.message.c_str());
+    qputenv("SHELLSPH_MEMORY_LIMIT", QByteArray::number(factor / 3, 'f', 0));
     const Solved a = solve_plate(solve::LinearSolver::Automatic, 1);
     qunsetenv("SHELLSPH_MEMORY_LIMIT");
     QVERIFY2(a.rep.converged, a.rep.message.c_str());
     QCOMPARE(a.rep.solver, std::string("cg"));
+    double umax = 0, diff = 0;
+    for (std::size_t i = 0; i < a.u.size(); ++i)
+      umax = std::max(umax, norm(free_run.u[i])),
+      diff = std::max(diff, norm(a.u[i] - free_run.u[i]));
+    QVERIFY2(diff < 1e-6 * umax, qPrintable(QString("CG differs by %1 of %2").arg(diff).arg(umax)));
   }
   // The exact consistent tangent of the nonlinear kernel (material + geometric parts,
   // linearised director update) equals the central-difference Jacobian of the residual in a
