@@ -100,6 +100,12 @@ void read_run_report(const std::string& json_line, StudyRow& row) {
   row.stress_points = j.value("stress_points", row.stress_points);
   row.steps = j.value("steps", row.steps);
   if (j.contains("wall_s") && j["wall_s"].is_number()) row.wall_s = j["wall_s"].get<double>();
+  // The run's own high-water mark (VmHWM of the program it executed) replaces the one wait4
+  // gave: on Linux a child's ru_maxrss also counts the pages it shared with the study process
+  // between fork and exec, so after the first run every small run showed the study's own
+  // resident memory (74 MB for runs of 12-16 MB, measured).
+  if (j.contains("peak_memory_mb") && j["peak_memory_mb"].is_number())
+    row.peak_memory_mb = j["peak_memory_mb"].get<double>();
   if (j.contains("dt") && j["dt"].is_number()) row.dt = j["dt"].get<double>();
   if (j.contains("dt_stable") && j["dt_stable"].is_number())
     row.dt_stable = j["dt_stable"].get<double>();

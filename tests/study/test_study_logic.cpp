@@ -186,11 +186,13 @@ class TestStudyLogic : public QObject {
     r.input.name = "x";
     r.status = RunStatus::Converged;
     r.stats.particles = 36, r.stats.stress_points = 100, r.stats.steps = 1234, r.stats.wall_s = 0.5;
-    r.stats.dt = 1e-6, r.stats.dt_stable = 1.25e-6;
+    r.stats.dt = 1e-6, r.stats.dt_stable = 1.25e-6, r.stats.peak_memory_mb = 12.5;
     r.reference.push_back({"centre deflection", -2.0, -1.9, 0.05, 0.01, false, "src"});
     r.reference.push_back({"gone", 1.0, std::nan(""), std::nan(""), 0.01, false, "src"});
     StudyRow row;
+    row.peak_memory_mb = 74;  // what wait4 gave: the study's own pages shared until exec
     read_run_report(run_report_json(r), row);
+    QCOMPARE(row.peak_memory_mb, 12.5);  // the run's own high-water mark
     QCOMPARE(row.particles, 36L);
     QCOMPARE(row.steps, 1234L);
     QCOMPARE(row.wall_s, 0.5);
