@@ -3,6 +3,7 @@
 // case-file validation, prints the solver's stage list, runs with progress on stderr, prints the
 // summary and the reference comparison, saves the project and the snapshot when asked. With --json
 // the last line of stdout is one JSON object (core/io/run_report.hpp).
+#include <algorithm>
 #include <chrono>
 #include <cstdio>
 #include <cstring>
@@ -219,6 +220,9 @@ int run(const Options& o) {
       if (code == kExitOk) code = snap;
     }
   }
+  // The report's peak memory is the whole process's, the output just written included (the run
+  // measured it when the solve ended).
+  result.stats.peak_memory_mb = std::max(result.stats.peak_memory_mb, process_peak_memory_mb());
   if (o.json) std::printf("%s\n", run_report_json(result).c_str());
   std::fflush(stdout);
   return code;

@@ -35,14 +35,6 @@ std::string fmt(double v, int prec = 4) {
   return s.str();
 }
 
-double peak_memory_mb() {
-  std::ifstream f("/proc/self/status");
-  std::string line;
-  while (std::getline(f, line))
-    if (line.rfind("VmHWM:", 0) == 0) return std::stod(line.substr(6)) / 1024.0;
-  return 0.0;
-}
-
 class Driver {
  public:
   Driver(Setup setup, RunObserver* obs, const std::atomic<bool>* stop, Clock::time_point t0)
@@ -187,7 +179,7 @@ class Driver {
     check_stability();
     r_.stats.steps = solver_.steps();
     r_.stats.wall_s = seconds_since(t1);
-    r_.stats.peak_memory_mb = peak_memory_mb();
+    r_.stats.peak_memory_mb = process_peak_memory_mb();
     for (Stage& s : final_) ++s.runs, s.run();
     // A failed quasi-static run never reached its solution: the history samples it kept before
     // the failure give no reference value (no number from a blow-up).
@@ -678,6 +670,14 @@ class Driver {
 };
 
 }  // namespace
+
+double process_peak_memory_mb() {
+  std::ifstream f("/proc/self/status");
+  std::string line;
+  while (std::getline(f, line))
+    if (line.rfind("VmHWM:", 0) == 0) return std::stod(line.substr(6)) / 1024.0;
+  return 0.0;
+}
 
 ShellModel build_preview(const Case& c) {
   validate_case(c);  // discretise() no longer checks (core/validate is the one validator)

@@ -48,4 +48,7 @@ ShellModel build_preview(const Case& c);
 RunResult run_case(const Case& c, RunObserver* observer = nullptr,
                    const std::atomic<bool>* stop = nullptr);
 
+// The process's resident high-water mark so far (VmHWM), MB; 0 where /proc is missing.
+double process_peak_memory_mb();
+
 }  // namespace shellsph
