@@ -225,6 +225,19 @@ def part_scaling(exe, lines):
                  f"first touch of memory), {rss / 1e6:.0f} MB peak ({rss / js['particles'] / 1e3:.0f} kB per "
                  f"particle), load average {la:.1f} before the run.\n")
     print(lines[-1], file=sys.stderr, flush=True)
+    # The same model with the iterative solver (analysis.linear_solver = iterative: CG with an
+    # IC(0) preconditioner, for models whose factor does not fit): the memory side of the goal.
+    la = load()
+    js, out, cpu, wall, rss = shellsph(exe, os.path.join(CASES, "clamped_plate.json"),
+                                       dict(plate(100), **{"analysis.linear_solver": "iterative"}), threads=2)
+    its = re.search(r"constraint rows: (\d+) solves.*?; CG (\d+) iterations in all", out)
+    w_cg = js["probes"]["centre"]["u"][2]
+    lines.append(f"The same model with `analysis.linear_solver = iterative` (conjugate gradients, IC(0)), two "
+                 f"threads: **{wall:.2f} s wall**, {cpu:.2f} s CPU, **{rss / 1e6:.0f} MB peak ({rss / js['particles'] / 1e3:.0f} kB "
+                 f"per particle)**; centre deflection {w_cg:.7g} m"
+                 + (f", {its.group(2)} CG iterations over {its.group(1)} multiplier solves" if its else "")
+                 + f"; load average {la:.1f} before the run.\n")
+    print(lines[-1], file=sys.stderr, flush=True)
 
 
 def coarsest(levels, run, tol):
@@ -399,13 +412,18 @@ def part_methods(exe, lines):
              ("scordelis_lo_roof.json", {"discretisation.spacing": 0.5}),
              ("spherical_cap_linear.json", {"analysis.type": "static", "discretisation.spacing": 0.02})]
     for case, sets in cases:
-        for m in ("implicit", "kinetic_damping", "dynamic_relaxation", "velocity_smoothing"):
+        # implicit twice: the direct solver (what automatic chooses here) and CG
+        for m in ("implicit", "implicit_iterative", "kinetic_damping", "dynamic_relaxation", "velocity_smoothing"):
             la = load()
+            method = {"analysis.static_method": m}
+            if m == "implicit_iterative":
+                method = {"analysis.static_method": "implicit", "analysis.linear_solver": "iterative"}
             try:
-                js, out, cpu, wall, rss = shellsph(exe, os.path.join(CASES, case), dict(sets, **{"analysis.static_method": m}))
+                js, out, cpu, wall, rss = shellsph(exe, os.path.join(CASES, case), dict(sets, **method))
                 err = js["reference"][0]["rel_error"] if js.get("reference") else float("nan")
-                lines.append(f"| {case[:-5]} | {m} | {js['status']} | {err:+.2%} | {cpu:.2f} | {rss / 1e6:.0f} MB | {la:.1f} |")
-            except RuntimeError as e:
+                label = "implicit, linear_solver iterative" if m == "implicit_iterative" else m
+                lines.append(f"| {case[:-5]} | {label} | {js['status']} | {err:+.2%} | {cpu:.2f} | {rss / 1e6:.0f} MB | {la:.1f} |")
+            except RuntimeError:
                 lines.append(f"| {case[:-5]} | {m} | error | | | | {la:.1f} |")
             print(lines[-1], file=sys.stderr, flush=True)
 

@@ -264,6 +264,21 @@ void validate_case(const Case& c) {
   validate_supports(c, edges);
   validate_loads(c, edges, surface->region_names());
   check_fields(c, "analysis");
+  // Arc length passes limit points on an indefinite tangent, where conjugate gradients break
+  // down: its path needs the factor (automatic still falls back to CG for a factor that does
+  // not fit; such a run then stops at the limit point with Newton's failure, not a result).
+  const AnalysisSpec& a = c.analysis;
+  require(a.linear_solver != solve::LinearSolver::Iterative || !a.nonlinear ||
+              a.static_method != StaticMethod::Implicit ||
+              a.path_following == PathFollowing::LoadControl,
+          "analysis.linear_solver", [&] {
+            return std::string(
+                       "'iterative' is not allowed with arc length "
+                       "(analysis.path_following ") +
+                   to_string(a.path_following) +
+                   "): past a limit point the tangent is indefinite and conjugate gradients "
+                   "break down; use direct or automatic";
+          });
   validate_outputs(c, *surface);
   validate_references(c);
 }

@@ -62,7 +62,7 @@ Case all_fields_case() {
                 12345,
                 7,
                 PathFollowing::Riks,
-                solve::LinearSolver::Iterative,
+                solve::LinearSolver::Direct,
                 RebuildTrigger::Displacement,
                 100,
                 0.25,

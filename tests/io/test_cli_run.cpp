@@ -68,6 +68,18 @@ class TestCliRun : public QObject {
     QTest::newRow("linear solver") << QStringList{plate, "--set", "analysis.static_method=implicit",
                                                   "--set", "analysis.linear_solver=cg"}
                                    << "analysis.linear_solver: 'cg'";
+    QTest::newRow("CG on an arc length")
+        << QStringList{plate,
+                       "--set",
+                       "analysis.static_method=implicit",
+                       "--set",
+                       "analysis.nonlinear=true",
+                       "--set",
+                       "analysis.path_following=riks",
+                       "--set",
+                       "analysis.linear_solver=iterative"}
+        << "analysis.linear_solver: 'iterative' is not allowed with arc length "
+           "(analysis.path_following riks)";
   }
 
   void bad_input_names_the_field() {
