@@ -289,8 +289,11 @@ void ConstrainedSolve::solve(const std::vector<double>& r, const std::vector<dou
     }
     // CG: the early multiplier solves need only a fraction of the accuracy of the last ones
     // (inexact augmented Lagrangian): a hundredth of the last violation, at least the solver's
-    // own tolerance, at most 1e-4.
-    const double tol = it == 0 ? 1e-4 : std::clamp(0.01 * prev, spd_.cg_tolerance, 1e-4);
+    // own tolerance, at most 1e-4; the iteration ends only after a solve to that tolerance.
+    const bool inexact = spd_.method() == LinearSolver::Iterative && nr > 0;
+    const double tol = !inexact  ? spd_.cg_tolerance
+                       : it == 0 ? 1e-4
+                                 : std::clamp(0.01 * prev, spd_.cg_tolerance, 1e-4);
     spd_.solve(rhs_, dq, it > 0, tol);
     ++al_iterations_, cg_iterations_ += spd_.cg_iterations();
     if (nr == 0) return;
@@ -311,7 +314,8 @@ void ConstrainedSolve::solve(const std::vector<double>& r, const std::vector<dou
     for (int kind = 0; kind < 2; ++kind)
       al_error_ = std::max(al_error_, size[kind] > 0 ? viol[kind] / size[kind] : viol[kind]);
     for (int q = 0; q < nr; ++q) mu_[q] += weight_[q] * (cx_[q] - g[q]);
-    if (al_error_ < 1e-13 || (al_error_ < 1e-10 && al_error_ > 0.5 * prev)) break;
+    const bool accurate = tol <= spd_.cg_tolerance;
+    if (accurate && (al_error_ < 1e-13 || (al_error_ < 1e-10 && al_error_ > 0.5 * prev))) break;
     prev = al_error_;
   }
 }
