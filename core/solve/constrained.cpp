@@ -7,6 +7,8 @@
 #include <iomanip>
 #include <sstream>
 
+#include "core/model/value_range.hpp"
+
 namespace shellsph::solve {
 namespace {
 
@@ -34,12 +36,6 @@ double cpu_seconds() {
 }
 double wall_seconds() {
   return seconds(CLOCK_MONOTONIC);
-}
-
-std::string format_ratio(double v) {
-  std::ostringstream o;
-  o << v;
-  return o.str();
 }
 
 }  // namespace
@@ -173,10 +169,10 @@ bool ConstrainedSolve::factorise(const LocalMatrix& local, LinearSolver method, 
     if (message)
       *message = "the iterative solver needs an estimated " + megabytes(need) +
                  " beyond the stiffness (" + megabytes(static_cast<double>(K.bytes())) + ") but " +
-                 megabytes(avail) + " may be used (" + format_ratio(100 * available_fraction) +
+                 megabytes(avail) + " may be used (" + format_number(100 * available_fraction) +
                  " % of the memory available): use a model about " +
-                 format_ratio(std::sqrt(need / avail)) + " x coarser (discretisation.spacing >= " +
-                 format_ratio(spacing * std::sqrt(need / avail)) + " m)";
+                 format_number(std::sqrt(need / avail)) + " x coarser (discretisation.spacing >= " +
+                 format_number(spacing * std::sqrt(need / avail)) + " m)";
     return false;
   }
   // The rows' penalty elements, weighted for the solver that will take K (after the choice:

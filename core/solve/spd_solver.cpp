@@ -65,6 +65,12 @@ class BlasTeam {
   bool one_;
 };
 
+double dot(const std::vector<double>& a, const std::vector<double>& b) {
+  double s = 0;
+  for (std::size_t i = 0; i < a.size(); ++i) s += a[i] * b[i];
+  return s;
+}
+
 // y = A x, A symmetric given by its upper triangle (UpperCsc): each stored entry acts twice
 // except the diagonal. One thread, in column order: the same bits for any team.
 void symmetric_product(const UpperCsc& a, const double* x, double* y) {
@@ -126,7 +132,7 @@ struct SpdSolver::Impl {
   const UpperCsc* K = nullptr;
   std::vector<double> scale, r, z, p, q;
   std::vector<float> u;  // in single precision: half the bytes to stream per iteration
-  // z = M^-1 r with M = S^-1 U^T U S^-1: z = S U^-1 U^-T S r (t: work, overwritten).
+  // z = M^-1 r with M = S^-1 U^T U S^-1: z = S U^-1 U^-T S r (z also holds y in between).
   void precondition(const double* rv, double* zv) {
     const UpperCsc& a = *K;
     const int n = a.n;
@@ -324,9 +330,7 @@ void SpdSolver::solve(const std::vector<double>& b, std::vector<double>& x, bool
   std::vector<double>& r = m.r;
   std::vector<double>&z = m.z, &p = m.p, &q = m.q;
   r.resize(n), z.resize(n), p.resize(n), q.resize(n);
-  double bnorm = 0;
-  for (double v : b) bnorm += v * v;
-  bnorm = std::sqrt(bnorm);
+  const double bnorm = std::sqrt(dot(b, b));
   cg_iterations_ = 0, cg_error_ = 0;
   if (!warm_start || static_cast<int>(x.size()) != n || !(bnorm > 0)) x.assign(n, 0.0);
   if (!(bnorm > 0)) return;
@@ -344,14 +348,12 @@ void SpdSolver::solve(const std::vector<double>& b, std::vector<double>& x, bool
   double rnorm = residual();
   m.precondition(r.data(), z.data());
   p = z;
-  double rz = 0;
-  for (int i = 0; i < n; ++i) rz += r[i] * z[i];
+  double rz = dot(r, z);
   const double tol = tolerance > 0 ? tolerance : cg_tolerance;
   cg_target_ = tol;
   while (rnorm > tol * bnorm && cg_iterations_ < cg_max_iterations) {
     symmetric_product(*m.K, p.data(), q.data());
-    double pq = 0;
-    for (int i = 0; i < n; ++i) pq += p[i] * q[i];
+    const double pq = dot(p, q);
     if (!(pq > 0)) break;  // not positive definite along p (or NaN): stop, reported by the error
     const double alpha = rz / pq;
     for (int i = 0; i < n; ++i) x[i] += alpha * p[i];
@@ -364,8 +366,7 @@ void SpdSolver::solve(const std::vector<double>& b, std::vector<double>& x, bool
       rnorm = std::sqrt(rr);
     }
     m.precondition(r.data(), z.data());
-    double rz_new = 0;
-    for (int i = 0; i < n; ++i) rz_new += r[i] * z[i];
+    const double rz_new = dot(r, z);
     const double beta = rz_new / rz;
     rz = rz_new;
     for (int i = 0; i < n; ++i) p[i] = z[i] + beta * p[i];
