@@ -653,9 +653,10 @@ std::vector<Field> build() {
                 "static_method implicit, nonlinear"));
   add(field("analysis", "linear_solver", analysis, &AnalysisSpec::linear_solver)
           .label("Linear solver")
-          .tip("Sparse Cholesky (direct), or conjugate gradients with an incomplete Cholesky "
-               "preconditioner (iterative: a fraction of the memory, many times the time); "
-               "automatic: direct unless its predicted factor does not fit in memory")
+          .tip("Sparse Cholesky (direct), or conjugate gradients with incomplete Cholesky and a "
+               "coarse level of particle patches (iterative: a third of the memory; slower on "
+               "small models); automatic: direct unless its predicted factor does not fit in "
+               "memory")
           .when([](const Case& c, std::size_t) { return is_implicit(c); },
                 "static_method implicit"));
   add(field("analysis", "rebuild", analysis, &AnalysisSpec::rebuild)

@@ -305,6 +305,7 @@ Solver::Linearisation Solver::linearise(bool reference) const {
   if (!linear_ && !reference)
     for (std::size_t a = 0; a < n_; ++a) (*x)[a] = P.position[a] + u_[a];
   rotation_basis(*d, L.rb, L.nrot, L.first);
+  L.position = x, L.director = d;
   support_rows(*d, reference, L.rb, L.nrot, L.first, L.rows, L.g);
   // The local matrices own what they read (the state may change while they are in use).
   auto rb = std::make_shared<const std::vector<std::array<Vec3, 2>>>(L.rb);
@@ -449,6 +450,7 @@ int Solver::newton(double tol, int max_iterations, solve::LinearSolver method,
     const std::vector<std::array<Vec3, 2>>& rb = L.rb;
     const std::vector<int>&nrot = L.nrot, &first = L.first;
     cs.setup(L.elements->offset, L.elements->index, first, L.rows, &why);
+    cs.set_geometry(*L.position, *L.director, L.rb);
     if (!cs.factorise(L.local, method, h, &why)) return -2;
     residual_vectors(rt0, rr0);
     r.assign(first[n_], 0.0);
@@ -645,6 +647,7 @@ Solver::ImplicitReport Solver::solve_arc_length(ArcLength kind, int load_steps, 
     Linearisation L = linearise(false);
     rb = std::move(L.rb), nrot = std::move(L.nrot), first = std::move(L.first), g = std::move(L.g);
     if (!cs.setup(L.elements->offset, L.elements->index, first, L.rows, &why)) return false;
+    cs.set_geometry(*L.position, *L.director, rb);
     if (!cs.factorise(L.local, method, h, &why)) return false;
     residual_vectors(rt, rr);
     const int nd = first[n_];

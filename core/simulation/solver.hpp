@@ -153,6 +153,8 @@ class Solver {
     // The stress points followed by the director hourglass control's elements (one per
     // particle: the particle, then its support), when the term is active; elements points here.
     std::shared_ptr<const NeighbourList> own_elements;
+    // The state linearised about: positions and directors of the particles.
+    std::shared_ptr<const std::vector<Vec3>> position, director;
   };
   Linearisation linearise(bool reference = false) const;
   // The tangent K = -dR/dq of the current state on the full dofs (3 translations and the free

@@ -79,14 +79,13 @@ void Assembler::set_elimination(const Elimination& e) {
   // first: the rows are K's largest integer array (growing it by doubling left up to half of
   // it unused: 30 MB at 10,000 particles).
   k_.row.reserve(entries);
+  fill_rows();
   for (int b = 0; b < np; ++b)
     for (int cb = 0; cb < nm(b); ++cb) {
-      for (int q = block_offset_[b]; q < block_offset_[b + 1]; ++q) {
-        const int a = block_row_[q];
-        const int rows = a < b ? nm(a) : cb + 1;
-        for (int ra = 0; ra < rows; ++ra) k_.row.push_back(rf[a] + ra);
-      }
-      k_.colptr.push_back(static_cast<int>(k_.row.size()));
+      std::size_t end = k_.colptr.back();
+      for (int q = block_offset_[b]; q < block_offset_[b + 1]; ++q)
+        end += block_row_[q] < b ? nm(block_row_[q]) : cb + 1;
+      k_.colptr.push_back(static_cast<int>(end));
     }
   k_.value.assign(k_.row.size(), 0.0);
   // Colouring: a stress point takes the lowest colour none of its particles has yet.
@@ -169,6 +168,30 @@ std::size_t Assembler::pattern_bytes() const {
                                     &block_start_, &colour_offset_, &colour_sp_, &red_particle_})
     n += v->capacity() * sizeof(int);
   return n + has_slave_.capacity();
+}
+
+// Columns of b: every row of the blocks before it, the diagonal block's upper part.
+void Assembler::fill_rows() {
+  const std::vector<int>& rf = e_->reduced_first();
+  const int np = static_cast<int>(block_offset_.size()) - 1;
+  k_.row.clear();
+  for (int b = 0; b < np; ++b)
+    for (int cb = 0; cb < rf[b + 1] - rf[b]; ++cb)
+      for (int q = block_offset_[b]; q < block_offset_[b + 1]; ++q) {
+        const int a = block_row_[q];
+        const int rows = a < b ? rf[a + 1] - rf[a] : cb + 1;
+        for (int ra = 0; ra < rows; ++ra) k_.row.push_back(rf[a] + ra);
+      }
+}
+
+void Assembler::release_rows() {
+  k_.row = std::vector<int>();
+}
+
+void Assembler::restore_rows() {
+  if (!k_.row.empty() || k_.value.empty()) return;
+  k_.row.reserve(k_.value.size());
+  fill_rows();
 }
 
 const UpperCsc& Assembler::assemble(const LocalMatrix& local) {

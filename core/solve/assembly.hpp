@@ -39,6 +39,11 @@ class Assembler {
   const UpperCsc& matrix() const { return k_; }
   // Release the matrix's memory (after the factorisation, which keeps its own copy).
   void release() { k_ = UpperCsc{}; }
+  // Let go of the matrix's rows (CG keeps them by runs, spd_solver.cpp: 37 MB at 10,000
+  // particles) and make them again (a direct factorisation reads them); the values and column
+  // pointers stay, and assemble and add need neither.
+  void release_rows();
+  void restore_rows();
   // Bytes of the assembler's own index arrays (pattern by blocks, extended sets, colouring),
   // without the matrix (UpperCsc::bytes).
   std::size_t pattern_bytes() const;
@@ -48,6 +53,7 @@ class Assembler {
     int offset, n, a, start;  // local rows, particle, start of its rows in a column of K
   };
   void add_plain(int s, const Eigen::MatrixXd& kf, std::vector<Block>& blk);
+  void fill_rows();
   const std::vector<int>&so_, &si_;
   std::vector<int> first_;
   const Elimination* e_ = nullptr;

@@ -66,6 +66,9 @@ bool ConstrainedSolve::setup(const std::vector<int>& sp_offset, const std::vecto
     if (message) *message = why;
     return false;
   }
+  // The augmented Lagrangian does not use the elimination built to choose: its expansions are
+  // let go (17 MB at the 10,000-particle thin plate, 5 % of the iterative solver's peak).
+  if (mode == Mode::AugmentedLagrangian) elim_ = Elimination{};
   std::vector<int> eo(sp_offset), ei(sp_index);
   row_particles_offset_.assign(1, 0), row_particles_.clear();
   if (mode == Mode::AugmentedLagrangian) {
@@ -97,6 +100,12 @@ bool ConstrainedSolve::setup(const std::vector<int>& sp_offset, const std::vecto
   }
   if (message) message->clear();
   return true;
+}
+
+void ConstrainedSolve::set_geometry(std::vector<Vec3> position, std::vector<Vec3> normal,
+                                    std::vector<std::array<Vec3, 2>> rotation_basis) {
+  position_ = std::move(position), normal_ = std::move(normal);
+  rotation_basis_ = std::move(rotation_basis);
 }
 
 bool ConstrainedSolve::factorise(const LocalMatrix& local, LinearSolver method, double spacing,
@@ -136,6 +145,8 @@ bool ConstrainedSolve::factorise(const LocalMatrix& local, LinearSolver method, 
     return penalty(e, k);  // zero: the weights are not known yet
   });
   notes.clear();
+  // The rows, which CG let go after an earlier factorisation, for any solver but CG.
+  if (method != LinearSolver::Iterative) asm_->restore_rows();
   const double t1 = cpu_seconds(), w1 = wall_seconds();
   double t2 = t1, w2 = w1;
   LinearSolver use = method;
@@ -193,6 +204,26 @@ bool ConstrainedSolve::factorise(const LocalMatrix& local, LinearSolver method, 
     }
     asm_->add(stress_points_, stress_points_ + nr, penalty);
   }
+  if (use == LinearSolver::Iterative) {
+    CoarseSpace coarse;
+    if (coarse_radius > 0 && !position_.empty() && position_.size() + 1 == first_.size()) {
+      std::vector<int> map;
+      if (mode_ == Mode::Elimination) {
+        map.resize(first_.back());
+        for (int d = 0; d < first_.back(); ++d) map[d] = elim_.master(d);
+      }
+      coarse = aggregate_coarse_space(position_, normal_, rotation_basis_, first_, map, K.n,
+                                      coarse_radius * spacing);
+    }
+    spd_.coarse_budget = avail - SpdSolver::iterative_bytes(K);
+    spd_.set_coarse_space(std::move(coarse));
+  }
+  // CG holds K's rows by runs (spd_solver.cpp): K's own rows are let go before its
+  // preconditioner is made (they are K's largest integer array: 37 MB at 10,000 particles).
+  if (use == LinearSolver::Iterative) {
+    if (!K.row.empty()) spd_.keep_pattern(K);
+    asm_->release_rows();
+  }
   const bool factorised = spd_.factorise(K, use);
   const double t3 = cpu_seconds(), w3 = wall_seconds();
   if (!factorised) {
@@ -206,7 +237,7 @@ bool ConstrainedSolve::factorise(const LocalMatrix& local, LinearSolver method, 
   m << K.n << " equations ("
     << (mode_ == Mode::Elimination ? "supports eliminated master-slave, "
                                    : "supports by augmented Lagrangian, ")
-    << nr << " rows), " << K.row.size() << " stiffness entries ("
+    << nr << " rows), " << K.value.size() << " stiffness entries ("
     << megabytes(static_cast<double>(K.bytes())) << "), " << asm_->colours()
     << " assembly colours; ";
   if (spd_.method() == LinearSolver::Direct)
@@ -214,7 +245,12 @@ bool ConstrainedSolve::factorise(const LocalMatrix& local, LinearSolver method, 
       << megabytes(spd_.estimate().factor_bytes) << ", " << spd_.estimate().flops / 1e9 << " GFlop";
   else
     m << "conjugate gradients, incomplete Cholesky IC(0) preconditioner (diagonal shift "
-      << spd_.cg_shift() << "), " << megabytes(spd_.peak_bytes());
+      << spd_.cg_shift() << ")"
+      << (spd_.coarse_size() > 0
+              ? " with a coarse level of " + std::to_string(spd_.coarse_size()) + " unknowns"
+          : spd_.coarse_note().empty() ? std::string()
+                                       : ", " + spd_.coarse_note())
+      << ", " << megabytes(spd_.peak_bytes());
   m << "; CPU: assembly " << t1 - t0 << " s, ordering and symbolic analysis " << t2 - t1
     << " s, factorisation " << t3 - t2 << " s; wall: " << w1 - w0 << ", " << w2 - w1 << ", "
     << w3 - w2 << " s";

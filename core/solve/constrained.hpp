@@ -45,6 +45,16 @@ class ConstrainedSolve {
   // Returns false with a message when the rows are contradictory.
   bool setup(const std::vector<int>& sp_offset, const std::vector<int>& sp_index,
              const std::vector<int>& first, const ConstraintRows& rows, std::string* message);
+  // The particles' geometry, for the coarse level of the iterative solver's preconditioner
+  // (coarse_space.hpp: patches of particles within coarse_radius x spacing); without it CG is
+  // preconditioned by IC(0) alone. rotation_basis: the axes of each particle's rotation dofs.
+  void set_geometry(std::vector<Vec3> position, std::vector<Vec3> normal,
+                    std::vector<std::array<Vec3, 2>> rotation_basis);
+  // Patch radius over the spacing. On the clamped thin plate d/a = 0.01 at 10,000 particles
+  // (two threads): 1.5 (1,156 patches, 10,404 coarse unknowns) 61 CG iterations in all, 7.1 s,
+  // a coarse factor of 49 MB; 2.0: 68, 6.9 s, 28 MB; 2.5 (416 patches, 3,744 unknowns): 80,
+  // 5.7 s, 9 MB; 3.0: 84, 7.0 s; without the coarse level 511 iterations, 26 s. 0: no coarse level.
+  double coarse_radius = 2.5;
   // Assembles and factorises. Returns false with a message (not SPD, or the factor would not
   // fit and `method` is Direct: the message gives the estimate and what to use instead).
   bool factorise(const LocalMatrix& local, LinearSolver method, double spacing,
@@ -68,6 +78,8 @@ class ConstrainedSolve {
   void apply_c(const std::vector<double>& q, std::vector<double>& cq) const;
   void apply_ct(const std::vector<double>& v, std::vector<double>& ctv) const;
   Mode mode_ = Mode::AugmentedLagrangian;
+  std::vector<Vec3> position_, normal_;
+  std::vector<std::array<Vec3, 2>> rotation_basis_;
   ConstraintRows rows_;
   std::vector<int> first_, elem_offset_, elem_index_, row_particles_offset_, row_particles_;
   std::vector<double> weight_;

@@ -10,6 +10,8 @@
 #include <stdexcept>
 #include <suitesparse/cholmod.h>
 
+#include "core/model/value_range.hpp"
+
 namespace shellsph::solve {
 
 double available_memory() {
@@ -71,21 +73,149 @@ double dot(const std::vector<double>& a, const std::vector<double>& b) {
   return s;
 }
 
-// y = A x, A symmetric given by its upper triangle (UpperCsc): each stored entry acts twice
-// except the diagonal. One thread, in column order: the same bits for any team.
-void symmetric_product(const UpperCsc& a, const double* x, double* y) {
-  std::fill(y, y + a.n, 0.0);
-  for (int j = 0; j < a.n; ++j) {
-    const int end = a.colptr[j + 1] - 1;  // the diagonal
-    const double xj = x[j];
-    double yj = a.value[end] * xj;
-    for (int p = a.colptr[j]; p < end; ++p) {
-      const int i = a.row[p];
-      y[i] += a.value[p] * xj;
-      yj += a.value[p] * x[i];
-    }
-    y[j] += yj;
+// K's rows for CG by runs of consecutive rows, instead of one index per entry: column j's
+// entries are, in order, the runs of its group (run t: rows run_row[t] .. + run_len[t] - 1)
+// and then the diagonal run, rows diag_row[g] .. j. A group is a range of consecutive columns
+// with the same runs whose diagonal runs start at the same row: the assembler's particle blocks
+// (every row of each coupled particle; the diagonal block's upper part) give one group per
+// particle and one run per coupled particle (10,000-particle thin plate: 2 MB against the 37 MB
+// of K's rows, which CG then lets go). The products run along the runs: contiguous in both the
+// values and the vector.
+struct Runs {
+  int n = 0;
+  std::size_t entries = 0;
+  std::vector<int> group_of;             // per column
+  std::vector<int> group_run, diag_row;  // per group: first run (size groups + 1), diagonal run
+  std::vector<int> run_row, run_len;     // per run
+  std::size_t bytes() const {
+    return (group_of.capacity() + group_run.capacity() + diag_row.capacity() + run_row.capacity() +
+            run_len.capacity()) *
+           sizeof(int);
   }
+  // f(first entry, first row, length) for each run of column j but the diagonal entry, in
+  // order; returns the position of the diagonal entry.
+  template <typename F>
+  int each(const std::vector<int>& colptr, int j, const F& f) const {
+    const int g = group_of[j];
+    int p = colptr[j];
+    for (int t = group_run[g]; t < group_run[g + 1]; ++t)
+      f(p, run_row[t], run_len[t]), p += run_len[t];
+    if (j > diag_row[g]) f(p, diag_row[g], j - diag_row[g]), p += j - diag_row[g];
+    return p;
+  }
+  // The same runs from the last to the first.
+  template <typename F>
+  int each_backward(const std::vector<int>& colptr, int j, const F& f) const {
+    const int g = group_of[j];
+    int p = colptr[j + 1] - 1;  // the diagonal
+    if (j > diag_row[g]) f(p - (j - diag_row[g]), diag_row[g], j - diag_row[g]);
+    p -= j - diag_row[g];
+    for (int t = group_run[g + 1] - 1; t >= group_run[g]; --t)
+      p -= run_len[t], f(p, run_row[t], run_len[t]);
+    return colptr[j + 1] - 1;
+  }
+};
+
+Runs runs_of(const UpperCsc& a) {
+  Runs r;
+  r.n = a.n, r.entries = a.row.size();
+  r.group_of.resize(a.n);
+  r.group_run.assign(1, 0);
+  std::vector<int> row, len;  // runs of the column before, its diagonal run's start last
+  std::vector<int> crow, clen;
+  for (int j = 0; j < a.n; ++j) {
+    crow.clear(), clen.clear();
+    for (int p = a.colptr[j]; p < a.colptr[j + 1]; ++p) {
+      const int i = a.row[p];
+      if (!crow.empty() && crow.back() + clen.back() == i)
+        ++clen.back();
+      else
+        crow.push_back(i), clen.push_back(1);
+    }
+    // Column j continues the group of j - 1 when its runs are the same but the last, which is
+    // the last of j - 1's extended by one row (to j).
+    const bool same = j > 0 && crow.size() == row.size() && !crow.empty() &&
+                      std::equal(crow.begin(), crow.end() - 1, row.begin()) &&
+                      std::equal(clen.begin(), clen.end() - 1, len.begin()) &&
+                      crow.back() == row.back() && clen.back() == len.back() + 1;
+    if (!same) {
+      if (j > 0) r.group_run.push_back(static_cast<int>(r.run_row.size()));
+      r.run_row.insert(r.run_row.end(), crow.begin(), crow.end() - 1);
+      r.run_len.insert(r.run_len.end(), clen.begin(), clen.end() - 1);
+      r.diag_row.push_back(crow.back());
+    }
+    r.group_of[j] = static_cast<int>(r.diag_row.size()) - 1;
+    std::swap(row, crow), std::swap(len, clen);
+  }
+  r.group_run.push_back(static_cast<int>(r.run_row.size()));
+  return r;
+}
+
+// sum of c[t] * x[t], t < n, in four partial sums (t mod 4) added at the end: four independent
+// chains of additions instead of one, the same order on every run (the products below are
+// latency-bound on one running sum otherwise).
+template <typename T>
+double run_dot(const T* c, const double* x, int n) {
+  double s0 = 0, s1 = 0, s2 = 0, s3 = 0;
+  int t = 0;
+  for (; t + 3 < n; t += 4) {
+    s0 += c[t] * x[t];
+    s1 += c[t + 1] * x[t + 1];
+    s2 += c[t + 2] * x[t + 2];
+    s3 += c[t + 3] * x[t + 3];
+  }
+  for (; t < n; ++t) s0 += c[t] * x[t];
+  return (s0 + s1) + (s2 + s3);
+}
+
+// The product's columns in two fixed halves, [0, s) and [s, n) with s = n / 2, on two threads
+// when the team has them. The split depends on n alone: the same bits for any team, one thread
+// doing both halves one after the other. `lowest`: the smallest row of the columns >= s.
+struct Halves {
+  int s = 0, lowest = 0;
+  int first(int part) const { return part == 0 ? 0 : s; }
+  int last(int part, int n) const { return part == 0 ? s : n; }
+};
+
+Halves split_halves(const UpperCsc& a, const Runs& r) {
+  Halves h;
+  h.s = a.n / 2, h.lowest = h.s;
+  for (int j = h.s; j < a.n; ++j)
+    r.each(a.colptr, j, [&](int, int row, int) { h.lowest = std::min(h.lowest, row); });
+  return h;
+}
+
+template <typename F>
+void on_halves(const F& f) {
+  const int team = std::min(2, omp_get_max_threads());
+#pragma omp parallel for num_threads(team) schedule(static, 1)
+  for (int part = 0; part < 2; ++part) f(part);
+}
+
+// y = A x, A symmetric given by its upper triangle (UpperCsc): each stored entry acts twice
+// except the diagonal. The halves' columns: the first writes rows < s of y, the second its own
+// buffer y1 (rows from `lowest`), added after in a fixed order.
+void symmetric_product(const UpperCsc& a, const Runs& r, const Halves& h, const double* x,
+                       double* y, std::vector<double>& y1) {
+  y1.resize(a.n);
+  const double* v = a.value.data();
+  on_halves([&](int part) {
+    double* out = part == 0 ? y : y1.data();
+    std::fill(out + (part == 0 ? 0 : h.lowest), out + h.last(part, a.n), 0.0);
+    for (int j = h.first(part); j < h.last(part, a.n); ++j) {
+      const double xj = x[j];
+      double s = 0;
+      const int d = r.each(a.colptr, j, [&](int p, int row, int len) {
+        double* __restrict o = out + row;
+        const double* __restrict c = v + p;
+        for (int t = 0; t < len; ++t) o[t] += c[t] * xj;
+        s += run_dot(c, x + row, len);
+      });
+      out[j] += v[d] * xj + s;
+    }
+  });
+  for (int i = h.lowest; i < h.s; ++i) y[i] += y1[i];
+  std::copy(y1.begin() + h.s, y1.end(), y + h.s);
 }
 
 // Incomplete Cholesky without fill of the scaled matrix S A S (S = diag(A)^-1/2, unit
@@ -94,27 +224,137 @@ void symmetric_product(const UpperCsc& a, const double* x, double* y) {
 // only the preconditioner is single, the products with K and CG's vectors are double). Column j of
 // U from U_ij = (a_ij - sum_{k<i} U_ki U_kj) / U_ii over the pattern (w holds column j as it is
 // computed, zero elsewhere). Returns the first column whose pivot is not positive, or -1.
-int incomplete_cholesky(const UpperCsc& a, const std::vector<double>& s, double shift,
-                        std::vector<float>& u, std::vector<double>& w) {
+// (Split in two halves like the product, as a block Jacobi of the two diagonal blocks, the
+// factorisation and the triangular solves ran on two threads but CG took three times the
+// iterations: 240 against 80 on the 10,000-particle thin plate, the cut across the plate
+// being left to the coarse level, which does not see such local errors.)
+int incomplete_cholesky(const UpperCsc& a, const Runs& r, const std::vector<double>& s,
+                        double shift, std::vector<float>& u, std::vector<double>& w) {
   u.resize(a.value.size());
   w.assign(a.n, 0.0);
   for (int j = 0; j < a.n; ++j) {
-    const int begin = a.colptr[j], end = a.colptr[j + 1] - 1;
-    double d = a.value[end] * s[j] * s[j] + shift;
-    for (int p = begin; p < end; ++p) {
-      const int i = a.row[p];
-      double v = a.value[p] * s[i] * s[j];
-      const int ie = a.colptr[i + 1] - 1;
-      for (int q = a.colptr[i]; q < ie; ++q) v -= u[q] * w[a.row[q]];
-      v /= u[ie];
-      u[p] = static_cast<float>(v), w[i] = u[p];
-      d -= w[i] * w[i];
-    }
-    for (int p = begin; p < end; ++p) w[a.row[p]] = 0.0;
+    double d = 0;
+    const int dj = r.each(a.colptr, j, [&](int p0, int row0, int len) {
+      for (int t = 0; t < len; ++t) {
+        const int p = p0 + t, i = row0 + t;
+        double v = a.value[p] * s[i] * s[j];
+        double sum = 0;
+        const int di = r.each(a.colptr, i, [&](int q, int row, int n) {
+          sum += run_dot(u.data() + q, w.data() + row, n);
+        });
+        v = (v - sum) / u[di];
+        u[p] = static_cast<float>(v), w[i] = u[p];
+        d += w[i] * w[i];
+      }
+    });
+    r.each(a.colptr, j,
+           [&](int, int row, int len) { std::fill(w.data() + row, w.data() + row + len, 0.0); });
+    d = a.value[dj] * s[j] * s[j] + shift - d;
     if (!(d > 1e-12)) return j;  // also NaN
-    u[end] = static_cast<float>(std::sqrt(d));
+    u[dj] = static_cast<float>(std::sqrt(d));
   }
   return -1;
+}
+
+// The coarse matrix P^T K P (upper triangle) for the prolongation of `c` (rows by dof, one
+// aggregate's run of coarse unknowns each): dense blocks per pair of coupled aggregates
+// G <= H, filled column by column of K. K's column j (aggregate H, row p_j of P) adds, for each
+// aggregate G among its rows i != j, t_G = sum_i k_ij P_i: t_G p_j^T to block (G, H) when G <= H
+// and p_j t_G^T to block (H, G) when H <= G (the mirror of the entry (j, i) K does not store),
+// and k_jj p_j p_j^T to block (H, H).
+UpperCsc coarse_matrix(const UpperCsc& k, const Runs& runs, const CoarseSpace& c) {
+  const int na = c.aggregates();
+  const std::vector<int>& agg = c.aggregate;
+  auto width = [&](int g) { return c.coarse_first[g + 1] - c.coarse_first[g]; };
+  // Pattern: for each aggregate H, the aggregates G <= H coupled to it.
+  std::vector<std::vector<int>> coupled(na);
+  std::vector<int> mark(na, -1);
+  std::vector<int> touched;
+  for (int j = 0; j < k.n; ++j) {  // each aggregate once per column (mark: last column seen)
+    const int h = agg[j];
+    if (h < 0) continue;
+    auto add = [&](int i) {
+      const int g = agg[i];
+      if (g < 0 || mark[g] == j) return;
+      mark[g] = j;
+      coupled[std::max(g, h)].push_back(std::min(g, h));
+    };
+    runs.each(k.colptr, j, [&](int, int row, int len) {
+      for (int t = 0; t < len; ++t) add(row + t);
+    });
+    add(j);
+  }
+  std::fill(mark.begin(), mark.end(), -1);
+  std::vector<std::size_t> block_start;  // per (H, position in coupled[H])
+  std::vector<int> list_start(na + 1, 0);
+  std::size_t values = 0;
+  for (int h = 0; h < na; ++h) {
+    std::vector<int>& v = coupled[h];
+    std::sort(v.begin(), v.end());
+    v.erase(std::unique(v.begin(), v.end()), v.end());
+    list_start[h + 1] = list_start[h] + static_cast<int>(v.size());
+    for (int g : v)
+      block_start.push_back(values), values += static_cast<std::size_t>(width(g) * width(h));
+  }
+  std::vector<double> block(values, 0.0);  // block (G, H): width(G) x width(H), column-major
+  auto at = [&](int g, int h) {
+    const std::vector<int>& v = coupled[h];
+    const int pos = static_cast<int>(std::lower_bound(v.begin(), v.end(), g) - v.begin());
+    return block.data() + block_start[list_start[h] + pos];
+  };
+  std::vector<double> t(c.size(), 0.0);
+  for (int j = 0; j < k.n; ++j) {
+    const int h = agg[j];
+    if (h < 0) continue;
+    const double* pj = c.value.data() + c.row_offset[j];
+    const int mh = width(h);
+    touched.clear();
+    const int diag = runs.each(k.colptr, j, [&](int p0, int row, int len) {
+      for (int e = 0; e < len; ++e) {
+        const int i = row + e, g = agg[i];
+        if (g < 0) continue;
+        if (mark[g] != j) mark[g] = j, touched.push_back(g);
+        const double* pi = c.value.data() + c.row_offset[i];
+        double* tg = t.data() + c.coarse_first[g];
+        for (int a = 0; a < width(g); ++a) tg[a] += k.value[p0 + e] * pi[a];
+      }
+    });
+    for (int g : touched) {
+      double* tg = t.data() + c.coarse_first[g];
+      const int mg = width(g);
+      if (g <= h) {
+        double* b = at(g, h);
+        for (int bcol = 0; bcol < mh; ++bcol)
+          for (int a = 0; a < mg; ++a) b[a + bcol * mg] += tg[a] * pj[bcol];
+      }
+      if (h <= g) {
+        double* b = at(h, g);
+        for (int bcol = 0; bcol < mg; ++bcol)
+          for (int a = 0; a < mh; ++a) b[a + bcol * mh] += pj[a] * tg[bcol];
+      }
+      std::fill(tg, tg + mg, 0.0);
+    }
+    double* b = at(h, h);
+    for (int bcol = 0; bcol < mh; ++bcol)
+      for (int a = 0; a < mh; ++a) b[a + bcol * mh] += k.value[diag] * pj[a] * pj[bcol];
+  }
+  UpperCsc a;
+  a.n = c.size();
+  a.colptr.assign(1, 0);
+  for (int h = 0; h < na; ++h) {
+    const int mh = width(h);
+    for (int bcol = 0; bcol < mh; ++bcol) {
+      for (int q = list_start[h]; q < list_start[h + 1]; ++q) {
+        const int g = coupled[h][q - list_start[h]], mg = width(g);
+        const double* b = block.data() + block_start[q];
+        const int rows = g == h ? bcol + 1 : mg;
+        for (int r = 0; r < rows; ++r)
+          a.row.push_back(c.coarse_first[g] + r), a.value.push_back(b[r + bcol * mg]);
+      }
+      a.colptr.push_back(static_cast<int>(a.row.size()));
+    }
+  }
+  return a;
 }
 
 }  // namespace
@@ -130,25 +370,75 @@ struct SpdSolver::Impl {
   bool use_ldl = false;
   // Iterative: the matrix (the caller's), S = diag(K)^-1/2, U (IC(0) of S K S), CG's vectors
   const UpperCsc* K = nullptr;
-  std::vector<double> scale, r, z, p, q;
+  std::vector<double> scale, r, z, p, q, q1;  // q1: the second half's product rows
+  Runs runs;  // K's rows by runs (CG: K's own rows may be let go after factorise)
+  Halves halves;
   std::vector<float> u;  // in single precision: half the bytes to stream per iteration
-  // z = M^-1 r with M = S^-1 U^T U S^-1: z = S U^-1 U^-T S r (z also holds y in between).
+  // The coarse level: prolongation P, Cholesky factor of P^T K P, and its vectors.
+  CoarseSpace coarse;
+  cholmod_factor* Lc = nullptr;
+  double coarse_bytes = 0;
+  std::vector<double> rc;
+  // z += P (P^T K P)^-1 P^T r
+  void coarse_correction(const double* rv, double* zv) {
+    if (!Lc) return;
+    const CoarseSpace& c = coarse;
+    rc.assign(c.size(), 0.0);
+    const int n = static_cast<int>(c.aggregate.size());
+    for (int d = 0; d < n; ++d) {
+      if (c.aggregate[d] < 0) continue;
+      double* out = rc.data() + c.coarse_first[c.aggregate[d]];
+      for (int q = c.row_offset[d]; q < c.row_offset[d + 1]; ++q)
+        out[q - c.row_offset[d]] += c.value[q] * rv[d];
+    }
+    cholmod_dense B{};
+    B.nrow = rc.size(), B.ncol = 1, B.nzmax = rc.size(), B.d = rc.size();
+    B.x = rc.data();
+    B.xtype = CHOLMOD_REAL, B.dtype = CHOLMOD_DOUBLE;
+    cholmod_dense* X = nullptr;
+    {
+      const BlasTeam team(false);  // one thread: the same bits for any team
+      X = cholmod_solve(CHOLMOD_A, Lc, &B, &cm);
+    }
+    if (!X)
+      throw std::runtime_error("CHOLMOD coarse solve failed (status " + std::to_string(cm.status) +
+                               ")");
+    const double* xc = static_cast<const double*>(X->x);
+    for (int d = 0; d < n; ++d) {
+      if (c.aggregate[d] < 0) continue;
+      const double* in = xc + c.coarse_first[c.aggregate[d]];
+      double v = 0;
+      for (int q = c.row_offset[d]; q < c.row_offset[d + 1]; ++q)
+        v += c.value[q] * in[q - c.row_offset[d]];
+      zv[d] += v;
+    }
+    cholmod_free_dense(&X, &cm);
+  }
+  // z = M^-1 r with M^-1 = S U^-1 U^-T S + P (P^T K P)^-1 P^T: the triangular solves (z
+  // holds y in between), then the coarse correction.
   void precondition(const double* rv, double* zv) {
     const UpperCsc& a = *K;
     const int n = a.n;
+    const float* uv = u.data();
     for (int j = 0; j < n; ++j) {  // U^T y = S r, column j of U is row j of U^T
-      double v = rv[j] * scale[j];
-      const int end = a.colptr[j + 1] - 1;
-      for (int k = a.colptr[j]; k < end; ++k) v -= u[k] * zv[a.row[k]];
-      zv[j] = v / u[end];
+      double sum = 0;
+      const int d = runs.each(
+          a.colptr, j, [&](int p, int row, int len) { sum += run_dot(uv + p, zv + row, len); });
+      zv[j] = (rv[j] * scale[j] - sum) / uv[d];
     }
-    for (int j = n - 1; j >= 0; --j) {  // U x = y, by columns from the last
-      const int end = a.colptr[j + 1] - 1;
-      const double xj = zv[j] / u[end];
+    // U x = y, by columns from the last, each column's runs and each run's entries from the
+    // last too: U is then read in one descending stream, which the hardware prefetches
+    // (ascending within a column, the stream jumps back at every column: twice the time here).
+    // A column updates each row once, so the order within it changes no bit.
+    for (int j = n - 1; j >= 0; --j) {
+      const double xj = zv[j] / uv[a.colptr[j + 1] - 1];
       zv[j] = xj;
-      for (int k = a.colptr[j]; k < end; ++k) zv[a.row[k]] -= u[k] * xj;
+      runs.each_backward(a.colptr, j, [&](int p, int row, int len) {
+        for (int t = len - 1; t >= 0; --t) zv[row + t] -= uv[p + t] * xj;
+      });
     }
     for (int j = 0; j < n; ++j) zv[j] *= scale[j];
+    coarse_correction(rv, zv);
   }
   Impl() {
     cholmod_start(&cm);
@@ -178,6 +468,7 @@ struct SpdSolver::Impl {
   }
   ~Impl() {
     if (L) cholmod_free_factor(&L, &cm);
+    if (Lc) cholmod_free_factor(&Lc, &cm);
     if (Ld) cholmod_free_factor(&Ld, &cm_ldl);
     cholmod_finish(&cm);
     cholmod_finish(&cm_ldl);
@@ -289,8 +580,15 @@ bool SpdSolver::factorise(const UpperCsc& k, LinearSolver method) {
     m.scale[j] = 1.0 / std::sqrt(d);
   }
   cg_shift_ = 0;
+  // K's rows by runs: from K's rows, or, when the caller let them go (keep_pattern), the runs
+  // kept (the same shape: size and entries).
+  if (!k.row.empty())
+    m.runs = runs_of(k);
+  else if (m.runs.n != k.n || m.runs.entries != k.value.size())
+    throw std::logic_error("SpdSolver: a matrix without rows and no runs of its pattern");
+  m.halves = split_halves(k, m.runs);
   for (;;) {
-    const int bad = incomplete_cholesky(k, m.scale, cg_shift_, m.u, m.z);
+    const int bad = incomplete_cholesky(k, m.runs, m.scale, cg_shift_, m.u, m.z);
     if (bad < 0) break;
     if (cg_shift_ >= 1.0) {
       failed_column_ = bad;
@@ -298,11 +596,55 @@ bool SpdSolver::factorise(const UpperCsc& k, LinearSolver method) {
     }
     cg_shift_ = cg_shift_ == 0 ? 1e-3 : 2 * cg_shift_;
   }
+  factorise_coarse(k);
   return true;
 }
 
+void SpdSolver::set_coarse_space(CoarseSpace c) {
+  impl_->coarse = std::move(c);
+}
+
+void SpdSolver::keep_pattern(const UpperCsc& k) {
+  impl_->runs = runs_of(k);
+}
+
+int SpdSolver::coarse_size() const {
+  return impl_->Lc ? impl_->coarse.size() : 0;
+}
+
+// The coarse level's factor, when there is a coarse space and its factor fits in the budget.
+void SpdSolver::factorise_coarse(const UpperCsc& k) {
+  Impl& m = *impl_;
+  if (m.Lc) cholmod_free_factor(&m.Lc, &m.cm);
+  m.coarse_bytes = 0, coarse_note_.clear();
+  if (m.coarse.empty() || static_cast<int>(m.coarse.aggregate.size()) != k.n) return;
+  const UpperCsc a = coarse_matrix(k, m.runs, m.coarse);
+  const BlasTeam team(false);
+  cholmod_sparse h = m.header(a);
+  cholmod_sparse pattern = h;
+  pattern.xtype = CHOLMOD_PATTERN, pattern.x = nullptr;
+  cholmod_factor* L = cholmod_analyze(&pattern, &m.cm);
+  if (!L) throw std::runtime_error("CHOLMOD symbolic analysis (coarse level) failed");
+  const double bytes = static_cast<double>(L->xsize) * sizeof(double) +
+                       static_cast<double>(L->ssize + 4 * L->nsuper + 4 * L->n) * sizeof(int) +
+                       static_cast<double>(m.coarse.value.size()) * sizeof(double);
+  if (bytes > coarse_budget) {
+    cholmod_free_factor(&L, &m.cm);
+    coarse_note_ = "coarse level left out (its factor needs " + format_number(bytes / 1e6) +
+                   " MB, " + format_number(coarse_budget / 1e6) + " MB left)";
+    return;
+  }
+  cholmod_factorize(&h, L, &m.cm);
+  if (m.cm.status != CHOLMOD_OK || L->minor < L->n) {
+    cholmod_free_factor(&L, &m.cm);
+    coarse_note_ = "coarse level left out (its matrix is not positive definite)";
+    return;
+  }
+  m.Lc = L, m.coarse_bytes = bytes;
+}
+
 double SpdSolver::iterative_bytes(const UpperCsc& k) {
-  return static_cast<double>(k.value.size()) * sizeof(float) + 7.0 * k.n * sizeof(double);
+  return static_cast<double>(k.value.size()) * sizeof(float) + 8.5 * k.n * sizeof(double);
 }
 
 void SpdSolver::solve(const std::vector<double>& b, std::vector<double>& x, bool warm_start,
@@ -340,7 +682,7 @@ void SpdSolver::solve(const std::vector<double>& b, std::vector<double>& x, bool
       break;
     }
   auto residual = [&] {
-    symmetric_product(*m.K, x.data(), q.data());
+    symmetric_product(*m.K, m.runs, m.halves, x.data(), q.data(), m.q1);
     double rr = 0;
     for (int i = 0; i < n; ++i) r[i] = b[i] - q[i], rr += r[i] * r[i];
     return std::sqrt(rr);
@@ -352,7 +694,7 @@ void SpdSolver::solve(const std::vector<double>& b, std::vector<double>& x, bool
   const double tol = tolerance > 0 ? tolerance : cg_tolerance;
   cg_target_ = tol;
   while (rnorm > tol * bnorm && cg_iterations_ < cg_max_iterations) {
-    symmetric_product(*m.K, p.data(), q.data());
+    symmetric_product(*m.K, m.runs, m.halves, p.data(), q.data(), m.q1);
     const double pq = dot(p, q);
     if (!(pq > 0)) break;  // not positive definite along p (or NaN): stop, reported by the error
     const double alpha = rz / pq;
@@ -377,9 +719,10 @@ void SpdSolver::solve(const std::vector<double>& b, std::vector<double>& x, bool
 double SpdSolver::peak_bytes() const {
   if (method_ == LinearSolver::Direct) return static_cast<double>(impl_->cm.memory_usage);
   const Impl& m = *impl_;
-  return static_cast<double>(m.u.capacity()) * sizeof(float) +
+  return m.coarse_bytes + static_cast<double>(m.runs.bytes()) +
+         static_cast<double>(m.u.capacity()) * sizeof(float) +
          static_cast<double>(m.scale.capacity() + m.r.capacity() + m.z.capacity() + m.p.capacity() +
-                             m.q.capacity()) *
+                             m.q.capacity() + m.q1.capacity()) *
              sizeof(double);
 }
 

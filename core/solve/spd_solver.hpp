@@ -4,17 +4,21 @@
 //   - Direct: CHOLMOD's supernodal Cholesky L L^T with a METIS nested-dissection ordering. The
 //     symbolic analysis predicts the factor's memory before anything numerical is allocated, so
 //     a model too big for the machine is refused with the estimate instead of running out.
-//   - Iterative: conjugate gradients preconditioned by an incomplete Cholesky factor without
-//     fill (IC(0) of the Jacobi-scaled matrix on K's own pattern, a diagonal shift where a pivot
-//     breaks down), for models whose factor does not fit: it needs K's values once more and
-//     seven vectors (iterative_bytes), against the factor's several times K.
+//   - Iterative: conjugate gradients with a two-level preconditioner, for models whose factor
+//     does not fit: an incomplete Cholesky factor without fill (IC(0) of the Jacobi-scaled
+//     matrix on K's own pattern, in single precision, a diagonal shift where a pivot breaks
+//     down) plus a coarse correction P (P^T K P)^-1 P^T on patches of particles
+//     (coarse_space.hpp). It needs K's values once more in single precision and eight vectors
+//     (iterative_bytes), and the coarse factor (a few MB), against the factor's several times K.
 // Both are deterministic: the same bits for the same matrix and number of threads, and for any
-// number of threads below `threaded_flops` (see there); CG runs on one thread.
+// number of threads below `threaded_flops` (see there); CG's work is split in two fixed halves
+// (spd_solver.cpp, Halves), the same bits for any team.
 #include <cstddef>
 #include <memory>
 #include <string>
 #include <vector>
 
+#include "core/solve/coarse_space.hpp"
 #include "core/solve/linear_solver.hpp"
 
 namespace shellsph::solve {
@@ -64,8 +68,20 @@ class SpdSolver {
   void solve(const std::vector<double>& b, std::vector<double>& x, bool warm_start = false,
              double tolerance = 0);
   // Bytes the iterative solver allocates for k beyond k itself (the preconditioner's values
-  // and the vectors of CG), known before it is set up.
+  // and the vectors of CG), known before it is set up; the coarse level's come on top, within
+  // `coarse_budget`.
   static double iterative_bytes(const UpperCsc& k);
+  // Iterative: the coarse level of the preconditioner (coarse_space.hpp), for the next
+  // factorise; empty: IC(0) alone. Its factor is used only when its estimate fits in
+  // `coarse_budget` bytes (else IC(0) alone, said by coarse_note()).
+  void set_coarse_space(CoarseSpace c);
+  // Iterative: takes k's pattern now (by runs of consecutive rows, spd_solver.cpp), so that the
+  // caller may let go of k's rows before factorise, which then reads the runs (a matrix of
+  // the same size and entries).
+  void keep_pattern(const UpperCsc& k);
+  double coarse_budget = 1e15;
+  int coarse_size() const;  // unknowns of the coarse level in use (0: none)
+  const std::string& coarse_note() const { return coarse_note_; }
   int failed_column() const { return failed_column_; }
   LinearSolver method() const { return method_; }
   int cg_iterations() const { return cg_iterations_; }
@@ -93,12 +109,14 @@ class SpdSolver {
 
  private:
   struct Impl;
+  void factorise_coarse(const UpperCsc& k);
   std::unique_ptr<Impl> impl_;
   LinearSolver method_ = LinearSolver::Direct;
   FactorEstimate estimate_;
   int failed_column_ = -1, cg_iterations_ = 0, negative_pivots_ = 0;
   bool threaded_ = false;  // the last factorisation ran the BLAS on the OpenMP team
   double cg_error_ = 0, cg_shift_ = 0, cg_target_ = 0;
+  std::string coarse_note_;
 };
 
 }  // namespace shellsph::solve

@@ -6,10 +6,13 @@
 #include <QtTest>
 #include <cmath>
 #include <cstdlib>
+#include <functional>
 #include <omp.h>
 
+#include "core/io/case_json.hpp"
 #include "core/simulation/simulation.hpp"
 #include "core/simulation/solver.hpp"
+#include "core/solve/coarse_space.hpp"
 #include "core/solve/constrained.hpp"
 
 using namespace shellsph;
@@ -113,6 +116,41 @@ Solved solve_plate(solve::LinearSolver m, int threads) {
   return out;
 }
 
+// The dof vector of a motion given per particle by its translation u(x) and rotation vector
+// w(x) (the rotation dofs: w on each particle's rotation axes).
+std::vector<double> motion(const Solver::Linearisation& L,
+                           const std::function<void(const Vec3&, Vec3&, Vec3&)>& f) {
+  std::vector<double> v(L.first.back(), 0.0);
+  for (std::size_t a = 0; a + 1 < L.first.size(); ++a) {
+    Vec3 u{0, 0, 0}, w{0, 0, 0};
+    f((*L.position)[a], u, w);
+    for (int c = 0; c < 3; ++c) v[L.first[a] + c] = u[c];
+    for (int k = 0; k < L.nrot[a]; ++k) v[L.first[a] + 3 + k] = dot(w, L.rb[a][k]);
+  }
+  return v;
+}
+
+// |v - P P^T v| / |v|: what the coarse space misses of v (P's columns are orthonormal).
+double projection_error(const solve::CoarseSpace& c, const std::vector<double>& v) {
+  std::vector<double> vc(c.size(), 0.0);
+  for (std::size_t d = 0; d < v.size(); ++d)
+    for (int q = c.row_offset[d]; q < c.row_offset[d + 1]; ++q)
+      vc[c.coarse_first[c.aggregate[d]] + q - c.row_offset[d]] += c.value[q] * v[d];
+  double err = 0, size = 0;
+  for (std::size_t d = 0; d < v.size(); ++d) {
+    double pv = 0;
+    for (int q = c.row_offset[d]; q < c.row_offset[d + 1]; ++q)
+      pv += c.value[q] * vc[c.coarse_first[c.aggregate[d]] + q - c.row_offset[d]];
+    err += (v[d] - pv) * (v[d] - pv), size += v[d] * v[d];
+  }
+  return std::sqrt(err / size);
+}
+
+solve::CoarseSpace coarse_space_of(const Solver::Linearisation& L, double radius) {
+  return solve::aggregate_coarse_space(*L.position, *L.director, L.rb, L.first, {}, L.first.back(),
+                                       radius);
+}
+
 // The 7-point Laplacian of an m x m x m grid plus a small multiple of the identity (SPD),
 // upper triangle by columns, diagonal last.
 solve::UpperCsc grid_laplacian(int m) {
@@ -179,6 +217,105 @@ class SparseTest : public QObject {
         QVERIFY(cs.multiplier_iterations() >= 2);
       }
     }
+  }
+  // The coarse level of CG's preconditioner (core/solve/coarse_space.hpp): every dof in a
+  // patch, P's columns orthonormal, and P holding exactly (to round-off, 1e-12) the rigid
+  // motions of a curved shell (the pinched cylinder: rotation axes not along the coordinates)
+  // and, on a flat plate, any quadratic deflection with the rotations of zero transverse shear
+  // (the patches' bending modes); a cubic deflection it holds only approximately (the check
+  // discriminates: its error is above 1e-4).
+  void coarseSpaceHoldsRigidAndBendingMotions() {
+    Setup cyl =
+        prepare(read_case(std::string(SHELLSPH_SOURCE_DIR) + "/cases/pinched_cylinder.json"));
+    Solver sc(cyl);
+    const Solver::Linearisation Lc = sc.linearise(true);
+    const double hc = cyl.disc.model.spacing;
+    const solve::CoarseSpace cc = coarse_space_of(Lc, 2.5 * hc);
+    const int np = static_cast<int>(Lc.first.size()) - 1;
+    for (int d = 0; d < Lc.first.back(); ++d) QVERIFY(cc.aggregate[d] >= 0);
+    QVERIFY2(cc.aggregates() > np / 40 && cc.aggregates() < np / 5,
+             qPrintable(QString("%1 patches of %2 particles").arg(cc.aggregates()).arg(np)));
+    // P^T P = I, patch by patch (the rows of one patch).
+    std::vector<std::vector<int>> rows_of(cc.aggregates());
+    for (int d = 0; d < Lc.first.back(); ++d) rows_of[cc.aggregate[d]].push_back(d);
+    double gram_err = 0;
+    for (int g = 0; g < cc.aggregates(); ++g) {
+      const int m = cc.coarse_first[g + 1] - cc.coarse_first[g];
+      QVERIFY(m >= 6 && m <= 9);
+      for (int i = 0; i < m; ++i)
+        for (int j = 0; j < m; ++j) {
+          double s = 0;
+          for (int d : rows_of[g])
+            s += cc.value[cc.row_offset[d] + i] * cc.value[cc.row_offset[d] + j];
+          gram_err = std::max(gram_err, std::abs(s - (i == j ? 1.0 : 0.0)));
+        }
+    }
+    QVERIFY2(gram_err < 1e-12, qPrintable(QString::number(gram_err)));
+    const Vec3 t{0.3, -1.2, 0.7}, w{0.4, 0.25, -0.9}, x0{1.5, -2.0, 4.0};
+    const double rigid = projection_error(
+        cc, motion(Lc, [&](const Vec3& x, Vec3& u, Vec3& r) { u = t + cross(w, x - x0), r = w; }));
+    QVERIFY2(rigid < 1e-12, qPrintable(QString("rigid motion: %1").arg(rigid)));
+
+    Case c = thin_plate();
+    c.discretisation.count_u = 21, c.discretisation.count_v = 21;
+    Setup plate = prepare(c);
+    Solver sp(plate);
+    const Solver::Linearisation L = sp.linearise(true);
+    const solve::CoarseSpace cp = coarse_space_of(L, 2.5 * plate.disc.model.spacing);
+    // Deflection f(x, y) along z; zero shear: rotation (df/dy, -df/dx, 0).
+    auto bending = [&](auto f, auto fx, auto fy) {
+      return projection_error(cp, motion(L, [&](const Vec3& x, Vec3& u, Vec3& r) {
+                                u = {0, 0, f(x[0], x[1])}, r = {fy(x[0], x[1]), -fx(x[0], x[1]), 0};
+                              }));
+    };
+    const double quad =
+        bending([](double x, double y) { return 0.5 * x * x - 0.3 * x * y + 2 * y * y; },
+                [](double x, double y) { return x - 0.3 * y; },
+                [](double x, double y) { return -0.3 * x + 4 * y; });
+    const double cubic =
+        bending([](double x, double) { return x * x * x; },
+                [](double x, double) { return 3 * x * x; }, [](double, double) { return 0.0; });
+    qInfo(
+        "patches: cylinder %d of %d particles; projection errors: rigid %.2g, quadratic %.2g, "
+        "cubic %.2g",
+        cc.aggregates(), np, rigid, quad, cubic);
+    QVERIFY2(quad < 1e-12, qPrintable(QString("quadratic bending: %1").arg(quad)));
+    QVERIFY2(cubic > 1e-4, qPrintable(QString("cubic bending: %1").arg(cubic)));
+  }
+  // The coarse level cuts CG's iterations and changes nothing else: the thin plate (41 x 41
+  // quarter, d/a = 0.01) by ConstrainedSolve with and without it (coarse_radius 0) reaches the
+  // same solution to CG's tolerance (1e-10 relative residual: the two differ by less than 1e-6
+  // of the largest displacement, as CG and CHOLMOD do above), in fewer than half the iterations.
+  void coarseLevelCutsIterations() {
+    Case c = thin_plate();
+    c.discretisation.count_u = 41, c.discretisation.count_v = 41;
+    Setup s = prepare(c);
+    Solver solver(s);
+    const Solver::Linearisation L = solver.linearise(true);
+    std::vector<double> r(L.first.back(), 0.0);
+    for (int a = 0; a + 1 < static_cast<int>(L.first.size()); ++a) r[L.first[a] + 2] = 1.0;
+    int iterations[2] = {0, 0};
+    std::vector<double> x[2];
+    for (int with : {0, 1}) {
+      solve::ConstrainedSolve cs;
+      cs.coarse_radius = with ? 2.5 : 0.0;
+      std::string why;
+      QVERIFY2(cs.setup(L.elements->offset, L.elements->index, L.first, L.rows, &why), why.c_str());
+      cs.set_geometry(*L.position, *L.director, L.rb);
+      QVERIFY2(cs.factorise(L.local, solve::LinearSolver::Iterative, s.disc.model.spacing, &why),
+               why.c_str());
+      QCOMPARE(cs.spd().coarse_size() > 0, with == 1);
+      cs.solve(r, L.g, x[with]);
+      iterations[with] = cs.cg_iterations();
+    }
+    double xmax = 0, diff = 0;
+    for (std::size_t d = 0; d < x[0].size(); ++d)
+      xmax = std::max(xmax, std::abs(x[0][d])), diff = std::max(diff, std::abs(x[1][d] - x[0][d]));
+    qInfo("CG iterations: %d without the coarse level, %d with it; difference %.3g of %.3g",
+          iterations[0], iterations[1], diff, xmax);
+    QVERIFY2(diff < 1e-6 * xmax, qPrintable(QString("%1 of %2").arg(diff).arg(xmax)));
+    QVERIFY2(2 * iterations[1] < iterations[0],
+             qPrintable(QString("%1 against %2").arg(iterations[1]).arg(iterations[0])));
   }
   // Linear thin plate with clamped (translation and rotation rows) and symmetry edges: the
   // CHOLMOD solution is the same bits for 1 and 2 threads, so is CG's, CG reaches CHOLMOD's to
