@@ -8,27 +8,31 @@
 namespace shellsph::solve {
 namespace {
 
-// Particles within `radius` of each particle (itself included), by a grid of cells `radius`
-// wide: the 27 cells around a particle's own hold every candidate.
-std::vector<std::vector<int>> neighbours(const std::vector<Vec3>& x, double radius) {
+// For each particle, the particles within its radius (itself included): radius_factor times
+// its distance to its nearest particle (the local spacing, for graded models), at most
+// `cell`, the width of the grid's cells (the 27 cells around a particle's own hold every
+// candidate).
+std::vector<std::vector<int>> neighbours(const std::vector<Vec3>& x, double cell,
+                                         double radius_factor) {
   const int n = static_cast<int>(x.size());
   std::vector<std::vector<int>> out(n);
-  if (n == 0 || !(radius > 0)) return out;
+  if (n == 0 || !(cell > 0)) return out;
   Vec3 lo = x[0];
   for (const Vec3& p : x)
     for (int c = 0; c < 3; ++c) lo[c] = std::min(lo[c], p[c]);
-  auto cell = [&](const Vec3& p, int c) {
-    return static_cast<std::int64_t>(std::floor((p[c] - lo[c]) / radius));
+  auto index = [&](const Vec3& p, int c) {
+    return static_cast<std::int64_t>(std::floor((p[c] - lo[c]) / cell));
   };
   auto key = [](std::int64_t i, std::int64_t j, std::int64_t k) {
     return (i << 42) ^ (j << 21) ^ k;  // cells counted from lo: all indices >= 0 (below 2^21)
   };
   std::vector<std::pair<std::int64_t, int>> keyed(n);
-  for (int a = 0; a < n; ++a) keyed[a] = {key(cell(x[a], 0), cell(x[a], 1), cell(x[a], 2)), a};
+  for (int a = 0; a < n; ++a) keyed[a] = {key(index(x[a], 0), index(x[a], 1), index(x[a], 2)), a};
   std::sort(keyed.begin(), keyed.end());
-  const double r2 = radius * radius;
+  std::vector<std::pair<double, int>> near;  // squared distance, particle
   for (int a = 0; a < n; ++a) {
-    const std::int64_t ci = cell(x[a], 0), cj = cell(x[a], 1), ck = cell(x[a], 2);
+    near.clear();
+    const std::int64_t ci = index(x[a], 0), cj = index(x[a], 1), ck = index(x[a], 2);
     for (std::int64_t i = ci - 1; i <= ci + 1; ++i)
       for (std::int64_t j = cj - 1; j <= cj + 1; ++j)
         for (std::int64_t k = ck - 1; k <= ck + 1; ++k) {
@@ -37,9 +41,15 @@ std::vector<std::vector<int>> neighbours(const std::vector<Vec3>& x, double radi
           auto it = std::lower_bound(keyed.begin(), keyed.end(), std::make_pair(want, -1));
           for (; it != keyed.end() && it->first == want; ++it) {
             const Vec3 d = x[it->second] - x[a];
-            if (dot(d, d) <= r2) out[a].push_back(it->second);
+            if (dot(d, d) <= cell * cell) near.emplace_back(dot(d, d), it->second);
           }
         }
+    double nearest = INFINITY;
+    for (const auto& [d2, b] : near)
+      if (b != a) nearest = std::min(nearest, d2);
+    const double r = std::min(cell, radius_factor * std::sqrt(nearest));
+    for (const auto& [d2, b] : near)
+      if (d2 <= r * r) out[a].push_back(b);
     std::sort(out[a].begin(), out[a].end());
   }
   return out;
@@ -51,9 +61,10 @@ CoarseSpace aggregate_coarse_space(const std::vector<Vec3>& position,
                                    const std::vector<Vec3>& normal,
                                    const std::vector<std::array<Vec3, 2>>& rotation_basis,
                                    const std::vector<int>& first, const std::vector<int>& dof_map,
-                                   int solver_dofs, double radius) {
+                                   int solver_dofs, double spacing, double radius_factor) {
   const int np = static_cast<int>(position.size());
-  const std::vector<std::vector<int>> nb = neighbours(position, radius);
+  const std::vector<std::vector<int>> nb =
+      neighbours(position, radius_factor * spacing, radius_factor);
   // Patches: a particle whose whole neighbourhood is free seeds a patch of it; then each
   // particle left joins the patch of its nearest neighbour that has one (from the first pass,
   // so patches do not grow in chains), or seeds a patch of its own.

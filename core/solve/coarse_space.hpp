@@ -42,12 +42,14 @@ struct CoarseSpace {
 // translations then first[a+1] - first[a] - 3 rotations about the axes rotation_basis[a][k] (the
 // rotation vector of its director is the sum of the rotation dofs times those axes). `dof_map` maps
 // a full dof to the solver's dof (-1: not one of the solver's, e.g. the slave of an elimination);
-// empty for the identity. Patches: greedy aggregation of the particles within `radius` (distance in
-// space) of a seed particle, the rest joined to their nearest patch.
+// empty for the identity. Patches: greedy aggregation of the particles within radius_factor local
+// spacings (distance in space; a particle's local spacing: the distance to its nearest particle,
+// at most `spacing`, so that graded models get patches of their local size) of a seed particle,
+// the rest joined to their nearest patch.
 CoarseSpace aggregate_coarse_space(const std::vector<Vec3>& position,
                                    const std::vector<Vec3>& normal,
                                    const std::vector<std::array<Vec3, 2>>& rotation_basis,
                                    const std::vector<int>& first, const std::vector<int>& dof_map,
-                                   int solver_dofs, double radius);
+                                   int solver_dofs, double spacing, double radius_factor);
 
 }  // namespace shellsph::solve

@@ -213,7 +213,7 @@ bool ConstrainedSolve::factorise(const LocalMatrix& local, LinearSolver method, 
         for (int d = 0; d < first_.back(); ++d) map[d] = elim_.master(d);
       }
       coarse = aggregate_coarse_space(position_, normal_, rotation_basis_, first_, map, K.n,
-                                      coarse_radius * spacing);
+                                      spacing, coarse_radius);
     }
     spd_.coarse_budget = avail - SpdSolver::iterative_bytes(K);
     spd_.set_coarse_space(std::move(coarse));

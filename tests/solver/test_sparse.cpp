@@ -146,9 +146,9 @@ double projection_error(const solve::CoarseSpace& c, const std::vector<double>& 
   return std::sqrt(err / size);
 }
 
-solve::CoarseSpace coarse_space_of(const Solver::Linearisation& L, double radius) {
+solve::CoarseSpace coarse_space_of(const Solver::Linearisation& L, double spacing) {
   return solve::aggregate_coarse_space(*L.position, *L.director, L.rb, L.first, {}, L.first.back(),
-                                       radius);
+                                       spacing, 2.5);
 }
 
 // The 7-point Laplacian of an m x m x m grid plus a small multiple of the identity (SPD),
@@ -230,7 +230,7 @@ class SparseTest : public QObject {
     Solver sc(cyl);
     const Solver::Linearisation Lc = sc.linearise(true);
     const double hc = cyl.disc.model.spacing;
-    const solve::CoarseSpace cc = coarse_space_of(Lc, 2.5 * hc);
+    const solve::CoarseSpace cc = coarse_space_of(Lc, hc);
     const int np = static_cast<int>(Lc.first.size()) - 1;
     for (int d = 0; d < Lc.first.back(); ++d) QVERIFY(cc.aggregate[d] >= 0);
     QVERIFY2(cc.aggregates() > np / 40 && cc.aggregates() < np / 5,
@@ -261,7 +261,7 @@ class SparseTest : public QObject {
     Setup plate = prepare(c);
     Solver sp(plate);
     const Solver::Linearisation L = sp.linearise(true);
-    const solve::CoarseSpace cp = coarse_space_of(L, 2.5 * plate.disc.model.spacing);
+    const solve::CoarseSpace cp = coarse_space_of(L, plate.disc.model.spacing);
     // Deflection f(x, y) along z; zero shear: rotation (df/dy, -df/dx, 0).
     auto bending = [&](auto f, auto fx, auto fy) {
       return projection_error(cp, motion(L, [&](const Vec3& x, Vec3& u, Vec3& r) {
