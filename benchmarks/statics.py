@@ -225,14 +225,14 @@ def part_scaling(exe, lines):
                  f"first touch of memory), {rss / 1e6:.0f} MB peak ({rss / js['particles'] / 1e3:.0f} kB per "
                  f"particle), load average {la:.1f} before the run.\n")
     print(lines[-1], file=sys.stderr, flush=True)
-    # The same model with the iterative solver (analysis.linear_solver = iterative: CG with an
-    # IC(0) preconditioner, for models whose factor does not fit): the memory side of the goal.
+    # The same model with the iterative solver (analysis.linear_solver = iterative: CG with the
+    # two-level preconditioner, for models whose factor does not fit): the memory side of the goal.
     la = load()
     js, out, cpu, wall, rss = shellsph(exe, os.path.join(CASES, "clamped_plate.json"),
                                        dict(plate(100), **{"analysis.linear_solver": "iterative"}), threads=2)
     its = re.search(r"constraint rows: (\d+) solves.*?; CG (\d+) iterations in all", out)
     w_cg = js["probes"]["centre"]["u"][2]
-    lines.append(f"The same model with `analysis.linear_solver = iterative` (conjugate gradients, IC(0)), two "
+    lines.append(f"The same model with `analysis.linear_solver = iterative` (conjugate gradients, IC(0) and a coarse level), two "
                  f"threads: **{wall:.2f} s wall**, {cpu:.2f} s CPU, **{rss / 1e6:.0f} MB peak ({rss / js['particles'] / 1e3:.0f} kB "
                  f"per particle)**; centre deflection {w_cg:.7g} m"
                  + (f", {its.group(2)} CG iterations over {its.group(1)} multiplier solves" if its else "")
