@@ -317,6 +317,38 @@ class SparseTest : public QObject {
     QVERIFY2(2 * iterations[1] < iterations[0],
              qPrintable(QString("%1 against %2").arg(iterations[1]).arg(iterations[0])));
   }
+  // The coarse level on the master-slave elimination's reduced dofs (the slaves left out of
+  // the patches' bases): CG with it agrees with CHOLMOD on the same eliminated system to 1e-6
+  // of the largest displacement, as on the augmented Lagrangian's above.
+  void coarseLevelOnEliminatedDofs() {
+    Case c = thin_plate();
+    c.discretisation.count_u = 21, c.discretisation.count_v = 21;
+    Setup s = prepare(c);
+    Solver solver(s);
+    const Solver::Linearisation L = solver.linearise(true);
+    std::vector<double> r(L.first.back(), 0.0);
+    for (int a = 0; a + 1 < static_cast<int>(L.first.size()); ++a) r[L.first[a] + 2] = 1.0;
+    std::vector<double> x[2];
+    for (int it : {0, 1}) {
+      solve::ConstrainedSolve cs;
+      cs.force_mode = solve::ConstrainedSolve::Mode::Elimination;
+      std::string why;
+      QVERIFY2(cs.setup(L.elements->offset, L.elements->index, L.first, L.rows, &why), why.c_str());
+      cs.set_geometry(*L.position, *L.director, L.rb);
+      const auto method = it ? solve::LinearSolver::Iterative : solve::LinearSolver::Direct;
+      QVERIFY2(cs.factorise(L.local, method, s.disc.model.spacing, &why), why.c_str());
+      QCOMPARE(cs.mode(), solve::ConstrainedSolve::Mode::Elimination);
+      QVERIFY(cs.equations() < L.first.back());  // slaves eliminated
+      if (it) QVERIFY(cs.spd().coarse_size() > 0);
+      cs.solve(r, L.g, x[it]);
+    }
+    double xmax = 0, diff = 0;
+    for (std::size_t d = 0; d < x[0].size(); ++d)
+      xmax = std::max(xmax, std::abs(x[0][d])), diff = std::max(diff, std::abs(x[1][d] - x[0][d]));
+    qInfo("eliminated supports: CG with the coarse level differs from CHOLMOD by %.3g of %.3g",
+          diff, xmax);
+    QVERIFY2(diff < 1e-6 * xmax, qPrintable(QString("%1 of %2").arg(diff).arg(xmax)));
+  }
   // Linear thin plate with clamped (translation and rotation rows) and symmetry edges: the
   // CHOLMOD solution is the same bits for 1 and 2 threads, so is CG's, CG reaches CHOLMOD's to
   // its tolerance, and
