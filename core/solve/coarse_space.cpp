@@ -5,52 +5,31 @@
 #include <cmath>
 #include <cstdint>
 
+#include "core/neighbors/search.hpp"
+
 namespace shellsph::solve {
 namespace {
 
 // For each particle, the particles within its radius (itself included): radius_factor times
-// its distance to its nearest particle (the local spacing, for graded models), at most
-// `cell`, the width of the grid's cells (the 27 cells around a particle's own hold every
-// candidate).
+// its distance to its nearest particle (the local spacing, for graded models), at most `cell`:
+// the candidates within `cell` by the project's neighbour search, then those within the radius.
 std::vector<std::vector<int>> neighbours(const std::vector<Vec3>& x, double cell,
                                          double radius_factor) {
   const int n = static_cast<int>(x.size());
   std::vector<std::vector<int>> out(n);
   if (n == 0 || !(cell > 0)) return out;
-  Vec3 lo = x[0];
-  for (const Vec3& p : x)
-    for (int c = 0; c < 3; ++c) lo[c] = std::min(lo[c], p[c]);
-  auto index = [&](const Vec3& p, int c) {
-    return static_cast<std::int64_t>(std::floor((p[c] - lo[c]) / cell));
-  };
-  auto key = [](std::int64_t i, std::int64_t j, std::int64_t k) {
-    return (i << 42) ^ (j << 21) ^ k;  // cells counted from lo: all indices >= 0 (below 2^21)
-  };
-  std::vector<std::pair<std::int64_t, int>> keyed(n);
-  for (int a = 0; a < n; ++a) keyed[a] = {key(index(x[a], 0), index(x[a], 1), index(x[a], 2)), a};
-  std::sort(keyed.begin(), keyed.end());
-  std::vector<std::pair<double, int>> near;  // squared distance, particle
+  const NeighbourList near = neighbors::search(x, x, std::vector<double>(n, cell));
   for (int a = 0; a < n; ++a) {
-    near.clear();
-    const std::int64_t ci = index(x[a], 0), cj = index(x[a], 1), ck = index(x[a], 2);
-    for (std::int64_t i = ci - 1; i <= ci + 1; ++i)
-      for (std::int64_t j = cj - 1; j <= cj + 1; ++j)
-        for (std::int64_t k = ck - 1; k <= ck + 1; ++k) {
-          if (i < 0 || j < 0 || k < 0) continue;
-          const std::int64_t want = key(i, j, k);
-          auto it = std::lower_bound(keyed.begin(), keyed.end(), std::make_pair(want, -1));
-          for (; it != keyed.end() && it->first == want; ++it) {
-            const Vec3 d = x[it->second] - x[a];
-            if (dot(d, d) <= cell * cell) near.emplace_back(dot(d, d), it->second);
-          }
-        }
     double nearest = INFINITY;
-    for (const auto& [d2, b] : near)
-      if (b != a) nearest = std::min(nearest, d2);
+    for (int k = near.offset[a]; k < near.offset[a + 1]; ++k) {
+      const Vec3 d = x[near.index[k]] - x[a];
+      if (near.index[k] != a) nearest = std::min(nearest, dot(d, d));
+    }
     const double r = std::min(cell, radius_factor * std::sqrt(nearest));
-    for (const auto& [d2, b] : near)
-      if (d2 <= r * r) out[a].push_back(b);
-    std::sort(out[a].begin(), out[a].end());
+    for (int k = near.offset[a]; k < near.offset[a + 1]; ++k) {
+      const Vec3 d = x[near.index[k]] - x[a];
+      if (dot(d, d) <= r * r) out[a].push_back(near.index[k]);
+    }
   }
   return out;
 }

@@ -151,6 +151,54 @@ solve::CoarseSpace coarse_space_of(const Solver::Linearisation& L, double spacin
                                        spacing, 2.5);
 }
 
+// A thin quarter plate's reference linearisation and a unit load on every deflection dof, for
+// ConstrainedSolve directly.
+struct PlateSystem {
+  Setup s;
+  Solver solver;
+  Solver::Linearisation L;
+  std::vector<double> r;
+  explicit PlateSystem(int count)
+      : s(prepare([count] {
+          Case c = thin_plate();
+          c.discretisation.count_u = count, c.discretisation.count_v = count;
+          return c;
+        }())),
+        solver(s),
+        L(solver.linearise(true)),
+        r(L.first.back(), 0.0) {
+    for (int a = 0; a + 1 < static_cast<int>(L.first.size()); ++a) r[L.first[a] + 2] = 1.0;
+  }
+};
+
+// Largest |a - b| and largest |a| over the entries.
+std::pair<double, double> max_difference(const std::vector<double>& a,
+                                         const std::vector<double>& b) {
+  double diff = 0, amax = 0;
+  for (std::size_t d = 0; d < a.size(); ++d)
+    amax = std::max(amax, std::abs(a[d])), diff = std::max(diff, std::abs(b[d] - a[d]));
+  return {diff, amax};
+}
+
+// Sets up, factorises with `method` and solves p's system with cs (as configured by the
+// caller); false with a warning when set-up or factorisation is refused.
+bool solve_system(const PlateSystem& p, solve::ConstrainedSolve& cs, solve::LinearSolver method,
+                  std::vector<double>& x) {
+  std::string why;
+  const Solver::Linearisation& L = p.L;
+  if (!cs.setup(L.elements->offset, L.elements->index, L.first, L.rows, &why)) {
+    qWarning("%s", why.c_str());
+    return false;
+  }
+  cs.set_geometry(*L.position, *L.director, L.rb);
+  if (!cs.factorise(L.local, method, p.s.disc.model.spacing, &why)) {
+    qWarning("%s", why.c_str());
+    return false;
+  }
+  cs.solve(p.r, L.g, x);
+  return true;
+}
+
 // The 7-point Laplacian of an m x m x m grid plus a small multiple of the identity (SPD),
 // upper triangle by columns, diagonal last.
 solve::UpperCsc grid_laplacian(int m) {
@@ -287,30 +335,17 @@ class SparseTest : public QObject {
   // same solution to CG's tolerance (1e-10 relative residual: the two differ by less than 1e-6
   // of the largest displacement, as CG and CHOLMOD do above), in fewer than half the iterations.
   void coarseLevelCutsIterations() {
-    Case c = thin_plate();
-    c.discretisation.count_u = 41, c.discretisation.count_v = 41;
-    Setup s = prepare(c);
-    Solver solver(s);
-    const Solver::Linearisation L = solver.linearise(true);
-    std::vector<double> r(L.first.back(), 0.0);
-    for (int a = 0; a + 1 < static_cast<int>(L.first.size()); ++a) r[L.first[a] + 2] = 1.0;
+    PlateSystem p(41);
     int iterations[2] = {0, 0};
     std::vector<double> x[2];
     for (int with : {0, 1}) {
       solve::ConstrainedSolve cs;
       cs.coarse_radius = with ? 2.5 : 0.0;
-      std::string why;
-      QVERIFY2(cs.setup(L.elements->offset, L.elements->index, L.first, L.rows, &why), why.c_str());
-      cs.set_geometry(*L.position, *L.director, L.rb);
-      QVERIFY2(cs.factorise(L.local, solve::LinearSolver::Iterative, s.disc.model.spacing, &why),
-               why.c_str());
+      QVERIFY(solve_system(p, cs, solve::LinearSolver::Iterative, x[with]));
       QCOMPARE(cs.spd().coarse_size() > 0, with == 1);
-      cs.solve(r, L.g, x[with]);
       iterations[with] = cs.cg_iterations();
     }
-    double xmax = 0, diff = 0;
-    for (std::size_t d = 0; d < x[0].size(); ++d)
-      xmax = std::max(xmax, std::abs(x[0][d])), diff = std::max(diff, std::abs(x[1][d] - x[0][d]));
+    const auto [diff, xmax] = max_difference(x[0], x[1]);
     qInfo("CG iterations: %d without the coarse level, %d with it; difference %.3g of %.3g",
           iterations[0], iterations[1], diff, xmax);
     QVERIFY2(diff < 1e-6 * xmax, qPrintable(QString("%1 of %2").arg(diff).arg(xmax)));
@@ -321,30 +356,18 @@ class SparseTest : public QObject {
   // the patches' bases): CG with it agrees with CHOLMOD on the same eliminated system to 1e-6
   // of the largest displacement, as on the augmented Lagrangian's above.
   void coarseLevelOnEliminatedDofs() {
-    Case c = thin_plate();
-    c.discretisation.count_u = 21, c.discretisation.count_v = 21;
-    Setup s = prepare(c);
-    Solver solver(s);
-    const Solver::Linearisation L = solver.linearise(true);
-    std::vector<double> r(L.first.back(), 0.0);
-    for (int a = 0; a + 1 < static_cast<int>(L.first.size()); ++a) r[L.first[a] + 2] = 1.0;
+    PlateSystem p(21);
     std::vector<double> x[2];
     for (int it : {0, 1}) {
       solve::ConstrainedSolve cs;
       cs.force_mode = solve::ConstrainedSolve::Mode::Elimination;
-      std::string why;
-      QVERIFY2(cs.setup(L.elements->offset, L.elements->index, L.first, L.rows, &why), why.c_str());
-      cs.set_geometry(*L.position, *L.director, L.rb);
-      const auto method = it ? solve::LinearSolver::Iterative : solve::LinearSolver::Direct;
-      QVERIFY2(cs.factorise(L.local, method, s.disc.model.spacing, &why), why.c_str());
+      QVERIFY(solve_system(p, cs, it ? solve::LinearSolver::Iterative : solve::LinearSolver::Direct,
+                           x[it]));
       QCOMPARE(cs.mode(), solve::ConstrainedSolve::Mode::Elimination);
-      QVERIFY(cs.equations() < L.first.back());  // slaves eliminated
+      QVERIFY(cs.equations() < p.L.first.back());  // slaves eliminated
       if (it) QVERIFY(cs.spd().coarse_size() > 0);
-      cs.solve(r, L.g, x[it]);
     }
-    double xmax = 0, diff = 0;
-    for (std::size_t d = 0; d < x[0].size(); ++d)
-      xmax = std::max(xmax, std::abs(x[0][d])), diff = std::max(diff, std::abs(x[1][d] - x[0][d]));
+    const auto [diff, xmax] = max_difference(x[0], x[1]);
     qInfo("eliminated supports: CG with the coarse level differs from CHOLMOD by %.3g of %.3g",
           diff, xmax);
     QVERIFY2(diff < 1e-6 * xmax, qPrintable(QString("%1 of %2").arg(diff).arg(xmax)));
