@@ -3,20 +3,26 @@
 #include <Eigen/Dense>
 #include <cmath>
 #include <sstream>
+#include <stdexcept>
 
 #include "core/model/errors.hpp"
 
 namespace shellsph::mls {
 namespace {
 
-using Mat = Eigen::MatrixXd;
-using Vec = Eigen::VectorXd;
+// Matrices of the basis's size (at most 15 terms, order 4) live on the stack: one evaluation
+// per stress point and particle, and the heap's cost was most of it.
+constexpr int kMaxBasis = 15;
+using Mat = Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, 0, kMaxBasis, kMaxBasis>;
+using Vec = Eigen::Matrix<double, Eigen::Dynamic, 1, 0, kMaxBasis, 1>;
 
 // Monomials s^i t^j with i + j <= order, ordered by total degree, then by decreasing i.
 void basis(int order, double s, double t, double* p) {
+  double sp[5] = {1, s, s * s, s * s * s, s * s * s * s};
+  double tp[5] = {1, t, t * t, t * t * t, t * t * t * t};
   int k = 0;
   for (int deg = 0; deg <= order; ++deg)
-    for (int j = 0; j <= deg; ++j) p[k++] = std::pow(s, deg - j) * std::pow(t, j);
+    for (int j = 0; j <= deg; ++j) p[k++] = sp[deg - j] * tp[j];
 }
 
 // Derivatives of the scaled basis at the origin with respect to the unscaled coordinates:
@@ -64,19 +70,29 @@ ShapeValues evaluate(const std::vector<Point2>& y, double R, const Settings& set
                      const std::string& where) {
   const int m = basis_size(settings.order);
   const int n = static_cast<int>(y.size());
-  Mat P(m, n);
+  if (m > kMaxBasis) throw std::logic_error("mls::evaluate: order above 4");
+  Eigen::MatrixXd P(m, n);
   std::vector<WeightDerivs> W(n);
   for (int k = 0; k < n; ++k) {
     basis(settings.order, y[k].x / R, y[k].y / R, P.col(k).data());
     W[k] = weight_derivatives(y[k].x, y[k].y, R);
   }
+  // The moment matrices are sums of w_k p_k p_k^T: their upper triangles, term by term.
   Mat G = Mat::Zero(m, m), Gx = G, Gy = G, Gxx = G, Gxy = G, Gyy = G;
+  const bool second = settings.second_derivatives;
   for (int k = 0; k < n; ++k) {
-    const Mat ppT = P.col(k) * P.col(k).transpose();
-    G += W[k].w * ppT, Gx += W[k].wx * ppT, Gy += W[k].wy * ppT;
-    if (settings.second_derivatives)
-      Gxx += W[k].wxx * ppT, Gxy += W[k].wxy * ppT, Gyy += W[k].wyy * ppT;
+    const double* p = P.col(k).data();
+    const WeightDerivs& w = W[k];
+    for (int j = 0; j < m; ++j)
+      for (int i = 0; i <= j; ++i) {
+        const double pp = p[i] * p[j];
+        G(i, j) += w.w * pp, Gx(i, j) += w.wx * pp, Gy(i, j) += w.wy * pp;
+        if (second) Gxx(i, j) += w.wxx * pp, Gxy(i, j) += w.wxy * pp, Gyy(i, j) += w.wyy * pp;
+      }
   }
+  for (Mat* g : {&G, &Gx, &Gy, &Gxx, &Gxy, &Gyy})
+    for (int j = 0; j < m; ++j)
+      for (int i = j + 1; i < m; ++i) (*g)(i, j) = (*g)(j, i);
   Eigen::SelfAdjointEigenSolver<Mat> eig(G, Eigen::EigenvaluesOnly);
   const double lmin = eig.eigenvalues().minCoeff(), lmax = eig.eigenvalues().maxCoeff();
   ShapeValues out;
