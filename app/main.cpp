@@ -195,6 +195,8 @@ bool strict_overcommit() {
   return c != '0' && c != '1';
 }
 
+void* heap_spacer = nullptr;  // kept to the end of the process (use_huge_pages)
+
 void use_huge_pages() {
   constexpr std::size_t kHeapReserve = std::size_t(1) << 30, kLargeBlock = std::size_t(256) << 20;
   const long pages = sysconf(_SC_PHYS_PAGES), page_size = sysconf(_SC_PAGESIZE);
@@ -206,21 +208,36 @@ void use_huge_pages() {
       mallopt(M_TRIM_THRESHOLD, static_cast<int>(kHeapReserve)) == 0 ||
       mallopt(M_TOP_PAD, static_cast<int>(kHeapReserve)) == 0)
     return;
-  // One allocation larger than the heap's free top makes it grow by the pad; the new part of
-  // the heap, from the first huge-page boundary in it to the new break, is marked.
+  // One allocation larger than the heap's free top makes it grow by the pad. It is made just
+  // larger than that top (mallinfo2's keepcost), so that the only page it touches beyond the
+  // old break is the new top's header just past it; the heap from the first huge-page boundary
+  // after that page to the new break is marked. (Marking must come before any write: a 2 MB
+  // range with one 4 kB page already in it is never given a huge page.)
   char* const before = static_cast<char*>(sbrk(0));
-  void* volatile probe = std::malloc(std::size_t(1) << 20);
+  const std::size_t keep = mallinfo2().keepcost;
+  void* volatile probe = std::malloc(keep + (std::size_t(64) << 10));
   char* const after = static_cast<char*>(sbrk(0));
   constexpr std::uintptr_t kHuge = std::uintptr_t(2) << 20;
   const bool grew =
       probe && before != reinterpret_cast<char*>(-1) && after > before + (kHeapReserve >> 1);
+  const auto probe_end = reinterpret_cast<std::uintptr_t>(static_cast<void*>(probe)) + keep +
+                         (std::uintptr_t(64) << 10);
+  const std::uintptr_t first = (probe_end + 4096 + kHuge - 1) & ~(kHuge - 1);
   if (grew) {
-    const std::uintptr_t first =
-        (reinterpret_cast<std::uintptr_t>(before) + kHuge - 1) & ~(kHuge - 1);
     const auto end = reinterpret_cast<std::uintptr_t>(after);
     if (end > first) madvise(reinterpret_cast<void*>(first), end - first, MADV_HUGEPAGE);
   }
   std::free(probe);
+  // The heap's free top now starts where the probe did, below the first boundary: allocations
+  // there would be faulted in 4 kB at a time (the Scordelis-Lo roof at spacing 0.6: a whole 2 MB
+  // range of them, 512 page faults at about 12 us each here). A block that is never used
+  // (address space only: its pages stay untouched) fills the gap, so that the heap's top starts
+  // on the boundary.
+  if (grew) {
+    const auto top = reinterpret_cast<std::uintptr_t>(static_cast<void*>(probe));
+    constexpr std::uintptr_t kHeader = 2 * sizeof(std::size_t);  // glibc's chunk header
+    if (first > top + 2 * kHeader) heap_spacer = std::malloc(first - top - 2 * kHeader);
+  }
   if (!grew) {  // no reservation (an address-space limit, say): glibc's defaults again
     mallopt(M_TOP_PAD, 128 * 1024);
     mallopt(M_TRIM_THRESHOLD, 128 * 1024);
