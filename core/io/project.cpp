@@ -1,6 +1,7 @@
 // Project files: RunResult + ShellModel <-> HDF5 (layout documented in project.hpp).
 #include "core/io/project.hpp"
 
+#include <algorithm>
 #include <cstdint>
 #include <cstdio>
 #include <cstdlib>
@@ -240,21 +241,21 @@ class MemoryImage {
     H5Pset_fapl_core(access, kIncrement, 0);
     H5FD_file_image_callbacks_t cb{};
     cb.image_malloc = [](std::size_t size, H5FD_file_image_op_t, void* self) {
-      return static_cast<MemoryImage*>(self)->track(std::malloc(size), size);
+      return static_cast<MemoryImage*>(self)->grow(nullptr, size);
     };
     cb.image_memcpy = [](void* dst, const void* src, std::size_t size, H5FD_file_image_op_t,
                          void*) { return std::memcpy(dst, src, size); };
     cb.image_realloc = [](void* ptr, std::size_t size, H5FD_file_image_op_t, void* self) {
-      return static_cast<MemoryImage*>(self)->track(std::realloc(ptr, size), size);
+      return static_cast<MemoryImage*>(self)->grow(ptr, size);
     };
     cb.image_free = [](void* ptr, H5FD_file_image_op_t op, void* self) -> herr_t {
       auto* me = static_cast<MemoryImage*>(self);
       if (op == H5FD_FILE_IMAGE_OP_FILE_CLOSE && ptr && ptr == me->live_) {
         std::free(me->kept_);
         me->kept_ = ptr, me->kept_size_ = me->live_size_;  // taken over, freed by ~MemoryImage
-        me->live_ = nullptr;
+        me->live_ = nullptr, me->capacity_ = 0;
       } else {
-        if (ptr == me->live_) me->live_ = nullptr;
+        if (ptr == me->live_) me->live_ = nullptr, me->capacity_ = 0;
         std::free(ptr);
       }
       return 0;
@@ -281,15 +282,26 @@ class MemoryImage {
   }
 
  private:
-  static constexpr std::size_t kIncrement = std::size_t(4) << 20;  // buffer growth, bytes
+  // The driver grows its file by this much at a time (and zeroes each new part); the buffer
+  // beneath grows by doubling (grow), so a large project is not copied at every step and a
+  // small one is not given megabytes to clear (4 MB steps cost the 148 kB roof project 4 MB of
+  // zeroing and its page faults).
+  static constexpr std::size_t kIncrement = std::size_t(64) << 10;
 
-  void* track(void* ptr, std::size_t size) {
-    if (ptr) live_ = ptr, live_size_ = size;
-    return ptr;
+  // The driver's buffer of `size` bytes: `ptr` itself while the capacity holds it.
+  void* grow(void* ptr, std::size_t size) {
+    if (ptr && ptr == live_ && size <= capacity_) {
+      live_size_ = size;
+      return ptr;
+    }
+    const std::size_t cap = ptr && ptr == live_ ? std::max(size, 2 * capacity_) : size;
+    void* p = ptr ? std::realloc(ptr, cap) : std::malloc(cap);
+    if (p) live_ = p, live_size_ = size, capacity_ = cap;
+    return p;
   }
 
   void* live_ = nullptr;  // the driver's current buffer
-  std::size_t live_size_ = 0;
+  std::size_t live_size_ = 0, capacity_ = 0;
   void* kept_ = nullptr;  // the buffer of the closed file
   std::size_t kept_size_ = 0;
 };
