@@ -109,6 +109,16 @@ if(SHELLSPH_TESTS)
   enable_testing()
 endif()
 
+# A module: a shared object the program loads on first use (core/io/module_loader.hpp), built
+# as lib<name>.so beside the executable and installed in lib/shellsph, where it is looked for.
+function(shellsph_add_module target)
+  add_library(${target} MODULE ${ARGN})
+  set_target_properties(${target} PROPERTIES PREFIX "lib" OUTPUT_NAME ${target}
+    LIBRARY_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR})
+  target_link_libraries(${target} PRIVATE shellsph_warnings)
+  install(TARGETS ${target} LIBRARY DESTINATION lib/shellsph)
+endfunction()
+
 add_subdirectory(core)
 if(SHELLSPH_GUI)
   add_subdirectory(ui)

@@ -26,21 +26,14 @@ const UiModuleApi* load(std::string& why) {
 #else
   const char* build_dir = nullptr;
 #endif
-  const UiModuleApi* api = nullptr;
-  io::open_module(
-      SHELLSPH_UI_MODULE_FILE, build_dir, RTLD_NOW | RTLD_GLOBAL,
-      [&api](void* h) -> std::string {
-        using Entry = const UiModuleApi* (*)();
-        const auto entry = reinterpret_cast<Entry>(::dlsym(h, SHELLSPH_UI_MODULE_ENTRY));
-        const UiModuleApi* a = entry ? entry() : nullptr;
-        if (!a || a->version != kUiModuleVersion ||
-            std::strcmp(a->shellsph_version, shellsph::version()) != 0)
-          return "is not this build's GUI and rendering module";
-        api = a;
-        return "";
+  return io::open_module_api<UiModuleApi>(
+      SHELLSPH_UI_MODULE_FILE, build_dir, RTLD_NOW | RTLD_GLOBAL, SHELLSPH_UI_MODULE_ENTRY,
+      "GUI and rendering module",
+      [](const UiModuleApi& a) {
+        return a.version == kUiModuleVersion &&
+               std::strcmp(a.shellsph_version, shellsph::version()) == 0;
       },
       why);
-  return api;
 }
 
 int unavailable(const char* command) {

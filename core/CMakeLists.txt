@@ -1,7 +1,7 @@
 # shellsph_core: the numerics. Eigen, HDF5 (shellsph_hdf5, ../CMakeLists.txt), CHOLMOD and
 # nlohmann_json only: no Qt, no VTK (enforced by tests/core/include_direction test).
 file(GLOB_RECURSE CORE_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp)
-list(FILTER CORE_SOURCES EXCLUDE REGEX "/io/gmsh_module\\.cpp$")  # the Gmsh module (below)
+list(FILTER CORE_SOURCES EXCLUDE REGEX "/(io/gmsh|solve/cholmod)_module\\.cpp$")  # modules (below)
 add_library(shellsph_core STATIC ${CORE_SOURCES})
 target_include_directories(shellsph_core PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(shellsph_core
@@ -13,11 +13,22 @@ target_compile_definitions(shellsph_core PUBLIC SHELLSPH_VERSION="${PROJECT_VERS
 find_package(OpenMP REQUIRED)
 target_link_libraries(shellsph_core PUBLIC OpenMP::OpenMP_CXX)
 # Sparse direct solver (issue 15): CHOLMOD (SuiteSparse, with METIS), Debian libsuitesparse-dev.
+# The core does not link it: CHOLMOD, METIS, LAPACK, OpenBLAS and gfortran made every process
+# start slower (`shellsph help run`: 0.012 s of CPU with them linked, 0.005 s without). A module
+# of its own (solve/cholmod_module.cpp) links them and the core loads it on the first
+# factorisation too large for the envelope path (solve/spd_solver.cpp), from where the Gmsh
+# module is looked for.
 find_path(CHOLMOD_INCLUDE_DIR suitesparse/cholmod.h REQUIRED)
 find_library(CHOLMOD_LIBRARY cholmod REQUIRED)
 find_library(SUITESPARSECONFIG_LIBRARY suitesparseconfig REQUIRED)
 target_include_directories(shellsph_core PRIVATE ${CHOLMOD_INCLUDE_DIR})
-target_link_libraries(shellsph_core PRIVATE ${CHOLMOD_LIBRARY} ${SUITESPARSECONFIG_LIBRARY})
+shellsph_add_module(shellsph_cholmod ${CMAKE_CURRENT_SOURCE_DIR}/solve/cholmod_module.cpp)
+target_include_directories(shellsph_cholmod PRIVATE ${PROJECT_SOURCE_DIR} ${CHOLMOD_INCLUDE_DIR})
+target_link_libraries(shellsph_cholmod PRIVATE ${CHOLMOD_LIBRARY} ${SUITESPARSECONFIG_LIBRARY})
+set_source_files_properties(${CMAKE_CURRENT_SOURCE_DIR}/solve/spd_solver.cpp PROPERTIES
+  COMPILE_DEFINITIONS "SHELLSPH_CHOLMOD_MODULE_DIR=\"${PROJECT_BINARY_DIR}\"")
+target_link_libraries(shellsph_core PRIVATE ${CMAKE_DL_LIBS})
+add_dependencies(shellsph_core shellsph_cholmod)
 
 # Gmsh (Debian libgmsh-dev, no CMake package): CAD, .geo and .msh import and remeshing
 # (core/io/mesh_import_gmsh.cpp). Without it those formats are refused with a clear message.
@@ -30,15 +41,12 @@ find_library(GMSH_LIBRARY gmsh)
 # first file that needs it (io/mesh_import_gmsh.cpp), from beside the executable, from
 # ../lib/shellsph, or from where this build made it.
 if(SHELLSPH_GMSH AND GMSH_INCLUDE_DIR AND GMSH_LIBRARY)
-  add_library(shellsph_gmsh MODULE ${CMAKE_CURRENT_SOURCE_DIR}/io/gmsh_module.cpp)
+  shellsph_add_module(shellsph_gmsh ${CMAKE_CURRENT_SOURCE_DIR}/io/gmsh_module.cpp)
   target_include_directories(shellsph_gmsh PRIVATE ${PROJECT_SOURCE_DIR})
   if(NOT GMSH_INCLUDE_DIR STREQUAL "/usr/include")
     target_include_directories(shellsph_gmsh SYSTEM PRIVATE ${GMSH_INCLUDE_DIR})
   endif()
-  target_link_libraries(shellsph_gmsh PRIVATE shellsph_warnings Eigen3::Eigen ${GMSH_LIBRARY})
-  set_target_properties(shellsph_gmsh PROPERTIES PREFIX "lib" OUTPUT_NAME shellsph_gmsh
-    LIBRARY_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR})
-  install(TARGETS shellsph_gmsh LIBRARY DESTINATION lib/shellsph)
+  target_link_libraries(shellsph_gmsh PRIVATE Eigen3::Eigen ${GMSH_LIBRARY})
   # Only the loader sees the define and the build folder (no rebuild or cache miss elsewhere).
   set_source_files_properties(${CMAKE_CURRENT_SOURCE_DIR}/io/mesh_import_gmsh.cpp PROPERTIES
     COMPILE_DEFINITIONS "SHELLSPH_HAVE_GMSH;SHELLSPH_GMSH_MODULE_DIR=\"${PROJECT_BINARY_DIR}\"")

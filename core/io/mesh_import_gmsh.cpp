@@ -43,17 +43,9 @@ const GmshModuleApi& module(const std::string& path) {
 #else
     const char* build_dir = nullptr;
 #endif
-    open_module(
-        SHELLSPH_GMSH_MODULE_FILE, build_dir, RTLD_NOW | RTLD_LOCAL,
-        [](void* h) -> std::string {
-          using Entry = const GmshModuleApi* (*)();
-          const auto entry = reinterpret_cast<Entry>(::dlsym(h, SHELLSPH_GMSH_MODULE_ENTRY));
-          const GmshModuleApi* a = entry ? entry() : nullptr;
-          if (!a || a->version != kGmshModuleVersion) return "is not this build's Gmsh module";
-          api = a;
-          return "";
-        },
-        why);
+    api = open_module_api<GmshModuleApi>(
+        SHELLSPH_GMSH_MODULE_FILE, build_dir, RTLD_NOW | RTLD_LOCAL, SHELLSPH_GMSH_MODULE_ENTRY,
+        "Gmsh module", [](const GmshModuleApi& a) { return a.version == kGmshModuleVersion; }, why);
   });
   if (!api)
     throw InputError(

@@ -40,4 +40,8 @@ void* open_module(const std::string& file, const char* build_dir, int dlopen_fla
   return nullptr;
 }
 
+void* module_symbol(void* handle, const char* name) {
+  return ::dlsym(handle, name);
+}
+
 }  // namespace shellsph::io

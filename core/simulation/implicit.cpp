@@ -23,11 +23,37 @@
 namespace shellsph {
 namespace {
 
+#if defined(__x86_64__) && defined(__GNUC__) && !defined(__clang__)
+#define SHELLSPH_CLONES __attribute__((target_clones("avx2", "default")))
+#else
+#define SHELLSPH_CLONES
+#endif
+
+// k = C^T C for C of 8 rows and n columns given by its rows (c + r * n), k column-major n x n:
+// the upper triangle column by column, then mirrored. Cloned for AVX2 and the baseline with the
+// same operations in the same order (no FMA), so either gives the same bits.
+SHELLSPH_CLONES void product_columns(const double* c, int n, double* k) {
+  const double *c0 = c, *c1 = c + n, *c2 = c + 2 * n, *c3 = c + 3 * n, *c4 = c + 4 * n,
+               *c5 = c + 5 * n, *c6 = c + 6 * n, *c7 = c + 7 * n;
+  for (int j = 0; j < n; ++j) {
+    const double a0 = c0[j], a1 = c1[j], a2 = c2[j], a3 = c3[j], a4 = c4[j], a5 = c5[j], a6 = c6[j],
+                 a7 = c7[j];
+    double* col = k + static_cast<std::ptrdiff_t>(j) * n;
+    for (int i = 0; i <= j; ++i)
+      col[i] = ((c0[i] * a0 + c1[i] * a1) + (c2[i] * a2 + c3[i] * a3)) +
+               ((c4[i] * a4 + c5[i] * a5) + (c6[i] * a6 + c7[i] * a7));
+  }
+  for (int j = 0; j < n; ++j)
+    for (int i = 0; i < j; ++i)
+      k[static_cast<std::ptrdiff_t>(i) * n + j] = k[static_cast<std::ptrdiff_t>(j) * n + i];
+}
+
 // k = B^T D B for the strain vector (E11, E22, 2E12, K11, K22, 2K12, G1, G2) and the isotropic
 // D = diag(cm P, cb P, cs, cs), P = [1 nu 0; nu 1 0; 0 0 (1 - nu) / 2]. Written D = L L^T (per
 // block L^T = sqrt(c) [1 nu 0; 0 sqrt(1 - nu^2) 0; 0 0 sqrt((1 - nu) / 2)]), k = C^T C with
 // C = L^T B, of which only the upper triangle is multiplied and then mirrored: half the
-// multiplications of B^T (D B), the stress points' largest cost in the assembly. Where D has
+// multiplications of B^T (D B), the stress points' largest cost in the assembly
+// (product_columns). Where D has
 // no such factor (a negative modulus or weight, |nu| >= 1) the product is formed directly.
 void material_product(const Eigen::Matrix<double, 8, Eigen::Dynamic>& B, double cm, double cb,
                       double cs, double nu, Eigen::MatrixXd& k) {
@@ -44,20 +70,24 @@ void material_product(const Eigen::Matrix<double, 8, Eigen::Dynamic>& B, double 
     k.noalias() = B.transpose() * (Dm * B);
     return;
   }
-  Eigen::Matrix<double, 8, Eigen::Dynamic> C(8, n);
+  // C^T stored by its eight columns (ct + r * n: row r of C), so that column j of k's upper
+  // triangle, k(i, j) = sum_r C(r, i) C(r, j) for i <= j, is one pass over i of eight
+  // contiguous streams (vectorised over i; product_columns).
+  thread_local std::vector<double> ct;
+  ct.resize(8 * static_cast<std::size_t>(n));
   const double s = std::sqrt(1 - nu * nu), t = std::sqrt((1 - nu) / 2);
   for (int blk = 0; blk < 2; ++blk) {
     const double r = std::sqrt(blk == 0 ? cm : cb);
     const int o = 3 * blk;
-    C.row(o) = r * (B.row(o) + nu * B.row(o + 1));
-    C.row(o + 1) = (r * s) * B.row(o + 1);
-    C.row(o + 2) = (r * t) * B.row(o + 2);
+    double *c0 = ct.data() + o * n, *c1 = c0 + n, *c2 = c1 + n;
+    for (int i = 0; i < n; ++i)
+      c0[i] = r * (B(o, i) + nu * B(o + 1, i)), c1[i] = (r * s) * B(o + 1, i),
+      c2[i] = (r * t) * B(o + 2, i);
   }
-  C.bottomRows<2>() = std::sqrt(cs) * B.bottomRows<2>();
+  const double q = std::sqrt(cs);
+  for (int i = 0; i < n; ++i) ct[6 * n + i] = q * B(6, i), ct[7 * n + i] = q * B(7, i);
   k.resize(n, n);
-  k.triangularView<Eigen::Upper>() = C.transpose() * C;
-  for (int j = 0; j < n; ++j)
-    for (int i = 0; i < j; ++i) k(j, i) = k(i, j);
+  product_columns(ct.data(), n, k.data());
 }
 
 // Exact stiffness of the linear kernel at stress point s, k = w_s B_s^T D_s B_s on the full
@@ -487,7 +517,7 @@ int Solver::newton(double tol, int max_iterations, solve::LinearSolver method,
     rep.factor_bytes = std::max(rep.factor_bytes, spd.estimate().factor_bytes),
     rep.factor_nnz = spd.estimate().nnz;
     rep.factor_flops = spd.estimate().flops;
-    rep.solver = spd.method() == solve::LinearSolver::Direct ? "cholmod" : "cg";
+    rep.solver = spd.kind();
     // The full Newton step, halved (down to 1/32) only while it leads to a non-finite state.
     // No line search on the energy slope s(alpha) = dq . R(q + alpha dq): measured on the
     // cantilever strip of core_hinge (P L^2 / EI = 1 in one step from the flat state) a regula
@@ -670,7 +700,7 @@ Solver::ImplicitReport Solver::solve_arc_length(ArcLength kind, int load_steps, 
     cs.solve(fref, g0, b);
     if (rep.iterations == 0)
       for (const std::string& n : cs.notes) rep.notes.push_back(n);
-    rep.solver = cs.spd().method() == solve::LinearSolver::Direct ? "cholmod" : "cg";
+    rep.solver = cs.spd().kind();
     rep.factor_bytes = std::max(rep.factor_bytes, cs.spd().estimate().factor_bytes);
     rep.factor_nnz = cs.spd().estimate().nnz, rep.factor_flops = cs.spd().estimate().flops;
     return true;

@@ -112,7 +112,7 @@ class Solver {
     bool failed = false;  // refused or broken down (message says why): no result
     std::string message;
     std::vector<std::string> notes;  // for the run log: system size, solver, factor
-    std::string solver;              // "cholmod", "cg" or "sparse_lu" (saddle point)
+    std::string solver;              // SpdSolver::kind(): "envelope", "cholmod" or "cg"
     double factor_bytes = 0, factor_nnz = 0, factor_flops = 0;  // CHOLMOD symbolic analysis
     int increments = 0, cutbacks = 0, line_search_cuts = 0;     // load stepping
     std::vector<double> load_path;  // arc length: load factor after each converged increment

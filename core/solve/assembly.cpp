@@ -143,6 +143,11 @@ void Assembler::add_plain(int s, const Eigen::MatrixXd& kf, std::vector<Block>& 
         const int rows = bl.a < b ? bl.n : cb + 1;
         double* to = col + bl.start;
         const double* from = kc + bl.offset;
+        if (rows == 5) {  // a particle of 3 translations and 2 rotations: the common block
+          to[0] += from[0], to[1] += from[1], to[2] += from[2], to[3] += from[3];
+          to[4] += from[4];
+          continue;
+        }
         for (int r = 0; r < rows; ++r) to[r] += from[r];
       }
     }

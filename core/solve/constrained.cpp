@@ -241,7 +241,7 @@ bool ConstrainedSolve::factorise(const LocalMatrix& local, LinearSolver method, 
     << megabytes(static_cast<double>(K.bytes())) << "), " << asm_->colours()
     << " assembly colours; ";
   if (spd_.method() == LinearSolver::Direct)
-    m << "CHOLMOD supernodal Cholesky (METIS): " << spd_.estimate().nnz << " entries in L, "
+    m << spd_.direct_name() << ": " << spd_.estimate().nnz << " entries in L, "
       << megabytes(spd_.estimate().factor_bytes) << ", " << spd_.estimate().flops / 1e9 << " GFlop";
   else
     m << "conjugate gradients, incomplete Cholesky IC(0) preconditioner (diagonal shift "
@@ -256,7 +256,8 @@ bool ConstrainedSolve::factorise(const LocalMatrix& local, LinearSolver method, 
     << w3 - w2 << " s";
   m << "; memory: assembly pattern " << megabytes(static_cast<double>(asm_->pattern_bytes()));
   if (spd_.method() == LinearSolver::Direct)
-    m << ", CHOLMOD's peak " << megabytes(spd_.peak_bytes());
+    m << (spd_.envelope(K.n) ? ", the envelope " : ", CHOLMOD's peak ")
+      << megabytes(spd_.peak_bytes());
   notes.push_back(m.str());
   return true;
 }

@@ -1,16 +1,21 @@
 #include "core/solve/spd_solver.hpp"
 
+#include <Eigen/Dense>
 #include <algorithm>
 #include <cmath>
 #include <cstdint>
 #include <cstdlib>
+#include <dlfcn.h>
 #include <fstream>
+#include <mutex>
 #include <omp.h>
 #include <sstream>
 #include <stdexcept>
-#include <suitesparse/cholmod.h>
 
+#include "core/io/module_loader.hpp"
 #include "core/model/value_range.hpp"
+#include "core/solve/cholmod_module.hpp"
+#include "core/solve/envelope.hpp"
 
 namespace shellsph::solve {
 
@@ -29,7 +34,39 @@ double available_memory() {
   return 1e15;  // unknown: no limit
 }
 
+int default_envelope_size() {
+  if (const char* env = std::getenv("SHELLSPH_ENVELOPE_EQUATIONS")) {
+    char* end = nullptr;
+    const long v = std::strtol(env, &end, 10);
+    if (end != env && v >= 0) return static_cast<int>(v);
+  }
+  return 2000;
+}
+
 namespace {
+
+// The CHOLMOD module (cholmod_module.hpp), loaded once per process on first use and never
+// unloaded; the error says why when it cannot be.
+const CholmodApi& cholmod() {
+  static std::once_flag once;
+  static const CholmodApi* api = nullptr;
+  static std::string why;
+  std::call_once(once, [] {
+#ifdef SHELLSPH_CHOLMOD_MODULE_DIR
+    const char* build_dir = SHELLSPH_CHOLMOD_MODULE_DIR;
+#else
+    const char* build_dir = nullptr;
+#endif
+    api = io::open_module_api<CholmodApi>(
+        SHELLSPH_CHOLMOD_MODULE_FILE, build_dir, RTLD_LAZY | RTLD_LOCAL,
+        SHELLSPH_CHOLMOD_MODULE_ENTRY, "CHOLMOD module",
+        [](const CholmodApi& a) { return a.version == kCholmodModuleVersion; }, why);
+  });
+  if (!api)
+    throw std::runtime_error("the sparse direct solver (CHOLMOD) could not be loaded (" + why +
+                             "): use analysis.linear_solver = iterative");
+  return *api;
+}
 
 // What identifies a pattern for reusing its symbolic analysis: size, entries and a 64-bit hash
 // (FNV-1a) of the column pointers and rows, instead of a copy of them (4 bytes per entry).
@@ -360,6 +397,13 @@ UpperCsc coarse_matrix(const UpperCsc& k, const Runs& runs, const CoarseSpace& c
 }  // namespace
 
 struct SpdSolver::Impl {
+  // Envelope path (n <= envelope_size, envelope.hpp), or, for an indefinite matrix that is
+  // allowed, Eigen's dense L D L^T with symmetric pivoting of the same renumbered matrix.
+  EnvelopeCholesky envelope;
+  Eigen::LDLT<Eigen::MatrixXd> dense_ldl;
+  bool use_envelope = false;
+  // CHOLMOD, started on first use (start()): the module is loaded then.
+  bool started = false;
   cholmod_common cm;
   cholmod_factor* L = nullptr;
   Fingerprint pattern;  // of the last analysis
@@ -398,7 +442,7 @@ struct SpdSolver::Impl {
     cholmod_dense* X = nullptr;
     {
       const BlasTeam team(false);  // one thread: the same bits for any team
-      X = cholmod_solve(CHOLMOD_A, Lc, &B, &cm);
+      X = cholmod().solve(CHOLMOD_A, Lc, &B, &cm);
     }
     if (!X)
       throw std::runtime_error("CHOLMOD coarse solve failed (status " + std::to_string(cm.status) +
@@ -412,7 +456,7 @@ struct SpdSolver::Impl {
         v += c.value[q] * in[q - c.row_offset[d]];
       zv[d] += v;
     }
-    cholmod_free_dense(&X, &cm);
+    cholmod().free_dense(&X, &cm);
   }
   // z = M^-1 r with M^-1 = S U^-1 U^-T S + P (P^T K P)^-1 P^T: the triangular solves (z
   // holds y in between), then the coarse correction.
@@ -440,8 +484,10 @@ struct SpdSolver::Impl {
     for (int j = 0; j < n; ++j) zv[j] *= scale[j];
     coarse_correction(rv, zv);
   }
-  Impl() {
-    cholmod_start(&cm);
+  void start() {
+    if (started) return;
+    const CholmodApi& c = cholmod();
+    c.start(&cm);
     cm.nmethods = 1;
     cm.method[0].ordering = CHOLMOD_METIS;  // nested dissection
     if (const char* o =
@@ -457,7 +503,7 @@ struct SpdSolver::Impl {
     cm.print = 0;
     cm.error_handler = nullptr;
     cm.quick_return_if_not_posdef = 1;
-    cholmod_start(&cm_ldl);
+    c.start(&cm_ldl);
     cm_ldl.nmethods = 1;
     cm_ldl.method[0].ordering = cm.method[0].ordering;
     cm_ldl.postorder = 1;
@@ -465,29 +511,32 @@ struct SpdSolver::Impl {
     cm_ldl.final_asis = 1;
     cm_ldl.print = 0;
     cm_ldl.error_handler = nullptr;
+    started = true;
   }
   ~Impl() {
-    if (L) cholmod_free_factor(&L, &cm);
-    if (Lc) cholmod_free_factor(&Lc, &cm);
-    if (Ld) cholmod_free_factor(&Ld, &cm_ldl);
-    cholmod_finish(&cm);
-    cholmod_finish(&cm_ldl);
+    if (!started) return;
+    const CholmodApi& c = cholmod();
+    if (L) c.free_factor(&L, &cm);
+    if (Lc) c.free_factor(&Lc, &cm);
+    if (Ld) c.free_factor(&Ld, &cm_ldl);
+    c.finish(&cm);
+    c.finish(&cm_ldl);
   }
   // L D L^T of an indefinite matrix; returns the number of negative pivots, or -1 (zero pivot).
   int factorise_ldl(const UpperCsc& k) {
     cholmod_sparse a = header(k);
     const Fingerprint fp = fingerprint(k);
     if (!Ld || !(ld_pattern == fp)) {
-      if (Ld) cholmod_free_factor(&Ld, &cm_ldl);
+      if (Ld) cholmod().free_factor(&Ld, &cm_ldl);
       cholmod_sparse p = a;
       p.xtype = CHOLMOD_PATTERN, p.x = nullptr;
-      Ld = cholmod_analyze(&p, &cm_ldl);
+      Ld = cholmod().analyze(&p, &cm_ldl);
       if (!Ld)
         throw std::runtime_error("CHOLMOD symbolic analysis (LDL) failed (status " +
                                  std::to_string(cm_ldl.status) + ")");
       ld_pattern = fp;
     }
-    cholmod_factorize(&a, Ld, &cm_ldl);
+    cholmod().factorize(&a, Ld, &cm_ldl);
     if (cm_ldl.status != CHOLMOD_OK || Ld->minor < Ld->n || Ld->is_ll) return -1;
     const int* lp = static_cast<const int*>(Ld->p);
     const double* lx = static_cast<const double*>(Ld->x);
@@ -522,12 +571,19 @@ SpdSolver::~SpdSolver() = default;
 
 FactorEstimate SpdSolver::analyse(const UpperCsc& k) {
   Impl& m = *impl_;
+  if (envelope(k.n)) {  // the envelope factor: its entries and flops, on an n x n array
+    m.envelope.analyse(k);
+    estimate_.nnz = m.envelope.entries(), estimate_.flops = m.envelope.flops();
+    estimate_.factor_bytes = m.envelope.bytes(), estimate_.work_bytes = 0;
+    return estimate_;
+  }
   const Fingerprint fp = fingerprint(k);
   if (m.L && m.pattern == fp) return estimate_;
-  if (m.L) cholmod_free_factor(&m.L, &m.cm);
+  m.start();
+  if (m.L) cholmod().free_factor(&m.L, &m.cm);
   cholmod_sparse a = m.header(k);
   a.xtype = CHOLMOD_PATTERN, a.x = nullptr;
-  m.L = cholmod_analyze(&a, &m.cm);
+  m.L = cholmod().analyze(&a, &m.cm);
   if (!m.L)
     throw std::runtime_error("CHOLMOD symbolic analysis failed (status " +
                              std::to_string(m.cm.status) + ")");
@@ -547,13 +603,18 @@ FactorEstimate SpdSolver::analyse(const UpperCsc& k) {
 bool SpdSolver::factorise(const UpperCsc& k, LinearSolver method) {
   Impl& m = *impl_;
   method_ = method == LinearSolver::Iterative ? LinearSolver::Iterative : LinearSolver::Direct;
-  failed_column_ = -1, negative_pivots_ = 0, m.use_ldl = false;
+  failed_column_ = -1, negative_pivots_ = 0, m.use_ldl = false, m.use_envelope = false;
+  if (method_ == LinearSolver::Direct && envelope(k.n)) {
+    analyse(k);
+    threaded_ = false, m.use_envelope = true;
+    return factorise_envelope(k);
+  }
   if (method_ == LinearSolver::Direct) {
     analyse(k);
     threaded_ = estimate_.flops >= threaded_flops;
     const BlasTeam team(threaded_);
     cholmod_sparse a = m.header(k);
-    cholmod_factorize(&a, m.L, &m.cm);
+    cholmod().factorize(&a, m.L, &m.cm);
     if (m.cm.status == CHOLMOD_NOT_POSDEF || m.L->minor < m.L->n) {
       failed_column_ = static_cast<int>(m.L->minor);
       if (!allow_indefinite) return false;
@@ -600,6 +661,44 @@ bool SpdSolver::factorise(const UpperCsc& k, LinearSolver method) {
   return true;
 }
 
+// The envelope path (envelope.hpp) on one thread (the same bits for any team). A failed pivot
+// names the first equation that is not positive definite; with allow_indefinite the renumbered
+// matrix is then factorised L D L^T with symmetric pivoting instead (the negative entries of D
+// count the negative eigenvalues, Sylvester).
+bool SpdSolver::factorise_envelope(const UpperCsc& k) {
+  Impl& m = *impl_;
+  const BlasTeam team(false);
+  int bad = -1;
+  if (m.envelope.factorise(k, bad)) return true;
+  failed_column_ = bad;
+  if (!allow_indefinite) return false;
+  Eigen::MatrixXd a;
+  m.envelope.permuted_matrix(k, a);
+  m.dense_ldl.compute(a);
+  if (m.dense_ldl.info() != Eigen::Success) return false;
+  int negative = 0;
+  for (Eigen::Index i = 0; i < k.n; ++i) {
+    const double d = m.dense_ldl.vectorD()[i];
+    if (!(std::abs(d) > 0) || !std::isfinite(d)) return false;
+    negative += d < 0;
+  }
+  negative_pivots_ = negative, m.use_ldl = true;
+  return true;
+}
+
+std::string SpdSolver::direct_name() const {
+  if (impl_->use_envelope)
+    return impl_->use_ldl ? "dense L D L^T (symmetric pivoting, reverse Cuthill-McKee)"
+                          : "envelope Cholesky (reverse Cuthill-McKee)";
+  return impl_->use_ldl ? "CHOLMOD simplicial L D L^T (METIS)"
+                        : "CHOLMOD supernodal Cholesky (METIS)";
+}
+
+const char* SpdSolver::kind() const {
+  if (method_ == LinearSolver::Iterative) return "cg";
+  return impl_->use_envelope ? "envelope" : "cholmod";
+}
+
 void SpdSolver::set_coarse_space(CoarseSpace c) {
   impl_->coarse = std::move(c);
 }
@@ -615,28 +714,34 @@ int SpdSolver::coarse_size() const {
 // The coarse level's factor, when there is a coarse space and its factor fits in the budget.
 void SpdSolver::factorise_coarse(const UpperCsc& k) {
   Impl& m = *impl_;
-  if (m.Lc) cholmod_free_factor(&m.Lc, &m.cm);
+  if (m.Lc) cholmod().free_factor(&m.Lc, &m.cm);
   m.coarse_bytes = 0, coarse_note_.clear();
   if (m.coarse.empty() || static_cast<int>(m.coarse.aggregate.size()) != k.n) return;
+  try {
+    m.start();
+  } catch (const std::runtime_error& e) {
+    coarse_note_ = std::string("coarse level left out (") + e.what() + ")";
+    return;
+  }
   const UpperCsc a = coarse_matrix(k, m.runs, m.coarse);
   const BlasTeam team(false);
   cholmod_sparse h = m.header(a);
   cholmod_sparse pattern = h;
   pattern.xtype = CHOLMOD_PATTERN, pattern.x = nullptr;
-  cholmod_factor* L = cholmod_analyze(&pattern, &m.cm);
+  cholmod_factor* L = cholmod().analyze(&pattern, &m.cm);
   if (!L) throw std::runtime_error("CHOLMOD symbolic analysis (coarse level) failed");
   const double bytes = static_cast<double>(L->xsize) * sizeof(double) +
                        static_cast<double>(L->ssize + 4 * L->nsuper + 4 * L->n) * sizeof(int) +
                        static_cast<double>(m.coarse.value.size()) * sizeof(double);
   if (bytes > coarse_budget) {
-    cholmod_free_factor(&L, &m.cm);
+    cholmod().free_factor(&L, &m.cm);
     coarse_note_ = "coarse level left out (its factor needs " + format_number(bytes / 1e6) +
                    " MB, " + format_number(coarse_budget / 1e6) + " MB left)";
     return;
   }
-  cholmod_factorize(&h, L, &m.cm);
+  cholmod().factorize(&h, L, &m.cm);
   if (m.cm.status != CHOLMOD_OK || L->minor < L->n) {
-    cholmod_free_factor(&L, &m.cm);
+    cholmod().free_factor(&L, &m.cm);
     coarse_note_ = "coarse level left out (its matrix is not positive definite)";
     return;
   }
@@ -652,19 +757,28 @@ void SpdSolver::solve(const std::vector<double>& b, std::vector<double>& x, bool
   Impl& m = *impl_;
   const int n = static_cast<int>(b.size());
   x.resize(n);
+  if (method_ == LinearSolver::Direct && m.use_envelope) {
+    if (!m.use_ldl) return m.envelope.solve(b.data(), x.data());
+    const std::vector<int>& pos = m.envelope.position();
+    Eigen::VectorXd y(n);
+    for (int i = 0; i < n; ++i) y[pos[i]] = b[i];
+    y = m.dense_ldl.solve(y);
+    for (int i = 0; i < n; ++i) x[i] = y[pos[i]];
+    return;
+  }
   if (method_ == LinearSolver::Direct) {
     cholmod_dense B{};
     B.nrow = n, B.ncol = 1, B.nzmax = n, B.d = n;
     B.x = const_cast<double*>(b.data());
     B.xtype = CHOLMOD_REAL, B.dtype = CHOLMOD_DOUBLE;
     const BlasTeam team(threaded_ && !m.use_ldl);
-    cholmod_dense* X = m.use_ldl ? cholmod_solve(CHOLMOD_A, m.Ld, &B, &m.cm_ldl)
-                                 : cholmod_solve(CHOLMOD_A, m.L, &B, &m.cm);
+    cholmod_dense* X = m.use_ldl ? cholmod().solve(CHOLMOD_A, m.Ld, &B, &m.cm_ldl)
+                                 : cholmod().solve(CHOLMOD_A, m.L, &B, &m.cm);
     if (!X)
       throw std::runtime_error("CHOLMOD solve failed (status " + std::to_string(m.cm.status) + ")");
     const double* xv = static_cast<const double*>(X->x);
     std::copy(xv, xv + n, x.begin());
-    cholmod_free_dense(&X, &m.cm);
+    cholmod().free_dense(&X, &m.cm);
     return;
   }
   // Preconditioned conjugate gradients, residual recomputed from x every 50 iterations (the
@@ -717,7 +831,11 @@ void SpdSolver::solve(const std::vector<double>& b, std::vector<double>& x, bool
 }
 
 double SpdSolver::peak_bytes() const {
-  if (method_ == LinearSolver::Direct) return static_cast<double>(impl_->cm.memory_usage);
+  if (method_ == LinearSolver::Direct && impl_->use_envelope)
+    return impl_->envelope.bytes() *
+           (impl_->use_ldl ? 2.0 : 1.0);  // the envelope's array, and the L D L^T's
+  if (method_ == LinearSolver::Direct)
+    return impl_->started ? static_cast<double>(impl_->cm.memory_usage) : 0.0;
   const Impl& m = *impl_;
   return m.coarse_bytes + static_cast<double>(m.runs.bytes()) +
          static_cast<double>(m.u.capacity()) * sizeof(float) +

@@ -4,6 +4,10 @@
 //   - Direct: CHOLMOD's supernodal Cholesky L L^T with a METIS nested-dissection ordering. The
 //     symbolic analysis predicts the factor's memory before anything numerical is allocated, so
 //     a model too big for the machine is refused with the estimate instead of running out.
+//     Systems of at most envelope_size equations are factorised in their envelope instead
+//     (envelope.hpp: reverse Cuthill-McKee, a blocked Cholesky on an n x n array): there
+//     CHOLMOD's loading (a module of its own, cholmod_module.hpp), its ordering and its first
+//     call cost more than the whole factorisation.
 //   - Iterative: conjugate gradients with a two-level preconditioner, for models whose factor
 //     does not fit: an incomplete Cholesky factor without fill (IC(0) of the Jacobi-scaled
 //     matrix on K's own pattern, in single precision, a diagonal shift where a pivot breaks
@@ -42,6 +46,10 @@ struct FactorEstimate {
   double nnz = 0;           // entries of L
   double flops = 0;         // floating-point operations of the factorisation
 };
+
+// The default of SpdSolver::envelope_size: 2,000 equations, or SHELLSPH_ENVELOPE_EQUATIONS (for
+// tests and measurements; 0: every direct factorisation by CHOLMOD).
+int default_envelope_size();
 
 // Memory this process may still use (bytes): MemAvailable of /proc/meminfo, or
 // SHELLSPH_MEMORY_LIMIT (bytes, for tests and for sharing a machine) when it is set.
@@ -101,15 +109,26 @@ class SpdSolver {
   // threaded factor agrees with one thread's to round-off, not to the bit; below about a GFlop
   // (about 40 ms of one core here) a second thread would save too little to give that up.
   double threaded_flops = 1e9;
+  // Direct systems of at most this many equations are factorised in their envelope (one
+  // thread; n^2 reals, 32 MB at 2,000); larger ones by CHOLMOD.
+  int envelope_size = default_envelope_size();
+  bool envelope(int n) const { return n <= envelope_size; }
+  // "envelope Cholesky (reverse Cuthill-McKee)" or "CHOLMOD supernodal Cholesky (METIS)": the
+  // last direct factorisation.
+  std::string direct_name() const;
+  // The last factorisation's solver: "envelope", "cholmod" or "cg".
+  const char* kind() const;
   double cg_tolerance = 1e-10;
   int cg_max_iterations = 20000;
   const FactorEstimate& estimate() const { return estimate_; }
-  // Peak bytes CHOLMOD held (direct), or the preconditioner's bytes (iterative).
+  // Peak bytes CHOLMOD held or the envelope's array (direct), or the preconditioner's bytes
+  // (iterative).
   double peak_bytes() const;
 
  private:
   struct Impl;
   void factorise_coarse(const UpperCsc& k);
+  bool factorise_envelope(const UpperCsc& k);
   std::unique_ptr<Impl> impl_;
   LinearSolver method_ = LinearSolver::Direct;
   FactorEstimate estimate_;

@@ -126,16 +126,22 @@ class TestCliRun : public QObject {
   // analysis.linear_solver from the command line: the iterative solver (CG) gives the direct
   // solver's deflection to 1e-7 relative (CG stops at a residual of 1e-10 of the load; the
   // deflection's condition is far better than K's), on the flat clamped plate and on the
-  // Scordelis-Lo roof (curved: membrane and bending coupled), and the log says which ran.
+  // Scordelis-Lo roof (curved: membrane and bending coupled), and the log says which ran: the
+  // envelope Cholesky for the plate's 180 equations, CHOLMOD (its module loaded from beside the
+  // executable) for the roof's 2,470.
   void linear_solver_is_chosen_in_the_case_data() {
     QTest::addColumn<QStringList>("model");
     QTest::addColumn<QString>("probe");
-    QTest::newRow("clamped plate") << kQuickPlate << "centre";
-    QTest::newRow("Scordelis-Lo roof") << QStringList{kCases + "scordelis_lo_roof.json"} << "B";
+    QTest::addColumn<QString>("factor");
+    QTest::newRow("clamped plate") << kQuickPlate << "centre"
+                                   << "envelope Cholesky";
+    QTest::newRow("Scordelis-Lo roof") << QStringList{kCases + "scordelis_lo_roof.json"} << "B"
+                                       << "CHOLMOD supernodal Cholesky";
   }
   void linear_solver_is_chosen_in_the_case() {
     QFETCH(QStringList, model);
     QFETCH(QString, probe);
+    QFETCH(QString, factor);
     const QStringList implicit = model + QStringList{"--set", "analysis.static_method=implicit",
                                                      "--set", "analysis.nonlinear=false", "--json"};
     const Outcome direct = shellsph(QStringList{"run"} + implicit +
@@ -143,8 +149,7 @@ class TestCliRun : public QObject {
     const Outcome cg = shellsph(QStringList{"run"} + implicit +
                                 QStringList{"--set", "analysis.linear_solver=iterative"});
     QVERIFY2(direct.exit_code == 0 && cg.exit_code == 0, qPrintable(direct.err + cg.err));
-    QVERIFY2((direct.out + direct.err).contains("CHOLMOD supernodal Cholesky"),
-             qPrintable(direct.err));
+    QVERIFY2((direct.out + direct.err).contains(factor), qPrintable(direct.err));
     QVERIFY2((cg.out + cg.err).contains("conjugate gradients"), qPrintable(cg.err));
     const double wd =
         direct.json["probes"].toObject()[probe].toObject()["u"].toArray()[2].toDouble();

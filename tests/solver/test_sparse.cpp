@@ -1,9 +1,12 @@
 // The SPD path of the implicit solver (core/solve/): constraints imposed by master-slave
-// elimination and by the augmented Lagrangian against a dense saddle-point solve, CHOLMOD
-// against CG, thread independence of the assembly and of the factorisation, and the memory
+// elimination and by the augmented Lagrangian against a dense saddle-point solve, the envelope
+// Cholesky against a dense one and against CHOLMOD, the direct solvers against CG, thread
+// independence of the assembly and of the factorisation, and the memory
 // refusal.
 #include <Eigen/Dense>
 #include <QtTest>
+#include <algorithm>
+#include <array>
 #include <cmath>
 #include <cstdlib>
 #include <functional>
@@ -14,6 +17,7 @@
 #include "core/simulation/solver.hpp"
 #include "core/solve/coarse_space.hpp"
 #include "core/solve/constrained.hpp"
+#include "core/solve/envelope.hpp"
 
 using namespace shellsph;
 
@@ -232,6 +236,48 @@ std::vector<double> factor_and_solve(const solve::UpperCsc& k, int threads, doub
   return x;
 }
 
+// A symmetric positive definite matrix on a pattern numbered at random: a 2D grid Laplacian
+// (shifted) of nx x ny in `parts` separate copies, plus `extra` random couplings inside each
+// copy, with the equations shuffled. Upper triangle, rows sorted, diagonal last.
+solve::UpperCsc shuffled_grid(int nx, int ny, int parts, unsigned seed) {
+  const int per = nx * ny, n = per * parts;
+  std::vector<int> label(n);
+  for (int i = 0; i < n; ++i) label[i] = i;
+  unsigned r = seed;
+  auto next = [&r] { return r = r * 1664525u + 1013904223u; };
+  for (int i = n - 1; i > 0; --i) std::swap(label[i], label[next() % (i + 1)]);
+  std::vector<std::vector<std::pair<int, double>>> col(n);
+  auto add = [&](int a, int b, double v) {
+    const int i = std::min(label[a], label[b]), j = std::max(label[a], label[b]);
+    col[j].push_back({i, v});
+  };
+  for (int p = 0; p < parts; ++p)
+    for (int y = 0; y < ny; ++y)
+      for (int x = 0; x < nx; ++x) {
+        const int v = p * per + y * nx + x;
+        if (x > 0) add(v, v - 1, -1.0);
+        if (y > 0) add(v, v - nx, -1.0);
+        add(v, v, 4.5);
+      }
+  solve::UpperCsc k;
+  k.n = n;
+  k.colptr.push_back(0);
+  for (int j = 0; j < n; ++j) {
+    std::sort(col[j].begin(), col[j].end());
+    for (auto [i, v] : col[j]) k.row.push_back(i), k.value.push_back(v);
+    k.colptr.push_back(static_cast<int>(k.row.size()));
+  }
+  return k;
+}
+
+Eigen::MatrixXd dense_of(const solve::UpperCsc& k) {
+  Eigen::MatrixXd a = Eigen::MatrixXd::Zero(k.n, k.n);
+  for (int j = 0; j < k.n; ++j)
+    for (int p = k.colptr[j]; p < k.colptr[j + 1]; ++p)
+      a(k.row[p], j) = a(j, k.row[p]) = k.value[p];
+  return a;
+}
+
 }  // namespace
 
 class SparseTest : public QObject {
@@ -353,7 +399,8 @@ class SparseTest : public QObject {
              qPrintable(QString("%1 against %2").arg(iterations[1]).arg(iterations[0])));
   }
   // The coarse level on the master-slave elimination's reduced dofs (the slaves left out of
-  // the patches' bases): CG with it agrees with CHOLMOD on the same eliminated system to 1e-6
+  // the patches' bases): CG with it agrees with the direct solver on the same eliminated system
+  // to 1e-6
   // of the largest displacement, as on the augmented Lagrangian's above.
   void coarseLevelOnEliminatedDofs() {
     PlateSystem p(21);
@@ -368,30 +415,86 @@ class SparseTest : public QObject {
       if (it) QVERIFY(cs.spd().coarse_size() > 0);
     }
     const auto [diff, xmax] = max_difference(x[0], x[1]);
-    qInfo("eliminated supports: CG with the coarse level differs from CHOLMOD by %.3g of %.3g",
-          diff, xmax);
+    qInfo(
+        "eliminated supports: CG with the coarse level differs from the direct solver by %.3g of "
+        "%.3g",
+        diff, xmax);
     QVERIFY2(diff < 1e-6 * xmax, qPrintable(QString("%1 of %2").arg(diff).arg(xmax)));
   }
+  // Reverse Cuthill-McKee finds the band of a shuffled path (every row's envelope two
+  // entries), and the envelope Cholesky solves shuffled grids in several separate parts (a
+  // size that is no multiple of the block) as Eigen's dense Cholesky of the same matrix does
+  // (1e-12 relative: round-off, the condition number being below 10). A matrix with one
+  // negative diagonal entry and no couplings is refused naming that equation.
+  void envelopeCholeskyMatchesDense() {
+    {
+      const solve::UpperCsc path = shuffled_grid(97, 1, 1, 7u);
+      solve::EnvelopeCholesky e;
+      e.analyse(path);
+      QCOMPARE(e.entries(), 2.0 * path.n - 1);
+    }
+    for (auto [nx, ny, parts] : {std::array<int, 3>{13, 12, 1}, {9, 7, 3}, {1, 1, 1}}) {
+      const solve::UpperCsc k = shuffled_grid(nx, ny, parts, 11u);
+      solve::EnvelopeCholesky e;
+      int failed = 0;
+      QVERIFY(e.factorise(k, failed));
+      QCOMPARE(failed, -1);
+      std::vector<double> b(k.n), x(k.n);
+      for (int i = 0; i < k.n; ++i) b[i] = std::cos(0.3 * i);
+      e.solve(b.data(), x.data());
+      const Eigen::VectorXd ref =
+          dense_of(k).llt().solve(Eigen::Map<const Eigen::VectorXd>(b.data(), k.n));
+      const double err =
+          (Eigen::Map<const Eigen::VectorXd>(x.data(), k.n) - ref).cwiseAbs().maxCoeff();
+      QVERIFY2(
+          err <= 1e-12 * ref.cwiseAbs().maxCoeff(),
+          qPrintable(
+              QString("%1 equations: %2 of %3").arg(k.n).arg(err).arg(ref.cwiseAbs().maxCoeff())));
+      QVERIFY(e.entries() < 0.5 * k.n * (k.n + 1.0) || k.n == 1);
+    }
+    solve::UpperCsc d;
+    d.n = 50;
+    for (int j = 0; j <= d.n; ++j) d.colptr.push_back(j);
+    for (int j = 0; j < d.n; ++j) d.row.push_back(j), d.value.push_back(j == 37 ? -1.0 : 2.0);
+    solve::EnvelopeCholesky e;
+    int failed = -1;
+    QVERIFY(!e.factorise(d, failed));
+    QCOMPARE(failed, 37);
+  }
   // Linear thin plate with clamped (translation and rotation rows) and symmetry edges: the
-  // CHOLMOD solution is the same bits for 1 and 2 threads, so is CG's, CG reaches CHOLMOD's to
-  // its tolerance, and
-  // the explicit quasi-static solution of the same discretisation agrees (independent path).
+  // direct solution (the envelope factorisation at this size, and CHOLMOD when made to take it)
+  // is the same bits for 1 and 2 threads, so is CG's; the two direct factorisations agree to
+  // round-off (1e-10 of the largest displacement; measured 5e-13, a margin for other BLAS and
+  // processors), CG reaches them to its tolerance, and the explicit
+  // quasi-static solution of the same discretisation agrees (independent path).
   void plateDirectIterativeThreads() {
     const Solved d1 = solve_plate(solve::LinearSolver::Direct, 1);
     const Solved d2 = solve_plate(solve::LinearSolver::Direct, 2);
+    qputenv("SHELLSPH_ENVELOPE_EQUATIONS", "0");
+    const Solved c1 = solve_plate(solve::LinearSolver::Direct, 1);
+    const Solved c2 = solve_plate(solve::LinearSolver::Direct, 2);
+    qunsetenv("SHELLSPH_ENVELOPE_EQUATIONS");
     const Solved it = solve_plate(solve::LinearSolver::Iterative, 1);
     const Solved it2 = solve_plate(solve::LinearSolver::Iterative, 2);
     QVERIFY2(d1.rep.converged, d1.rep.message.c_str());
-    QCOMPARE(d1.rep.solver, std::string("cholmod"));
+    QVERIFY2(c1.rep.converged, c1.rep.message.c_str());
+    QCOMPARE(d1.rep.solver, std::string("envelope"));
+    QCOMPARE(c1.rep.solver, std::string("cholmod"));
     QCOMPARE(it.rep.solver, std::string("cg"));
     QVERIFY2(it.rep.converged, it.rep.message.c_str());
-    double umax = 0, diff_it = 0;
+    double umax = 0, diff_it = 0, diff_direct = 0;
     for (std::size_t a = 0; a < d1.u.size(); ++a) {
       for (int c = 0; c < 3; ++c) QCOMPARE(d1.u[a][c], d2.u[a][c]);   // bitwise
+      for (int c = 0; c < 3; ++c) QCOMPARE(c1.u[a][c], c2.u[a][c]);   // bitwise
       for (int c = 0; c < 3; ++c) QCOMPARE(it.u[a][c], it2.u[a][c]);  // bitwise: CG on one thread
       umax = std::max(umax, norm(d1.u[a]));
       diff_it = std::max(diff_it, norm(d1.u[a] - it.u[a]));
+      diff_direct = std::max(diff_direct, norm(d1.u[a] - c1.u[a]));
     }
+    qInfo("envelope and CHOLMOD differ by %.3g of %.3g", diff_direct, umax);
+    QVERIFY2(
+        diff_direct < 1e-10 * umax,
+        qPrintable(QString("envelope and CHOLMOD differ by %1 of %2").arg(diff_direct).arg(umax)));
     QVERIFY2(diff_it < 1e-6 * umax,
              qPrintable(QString("CG differs by %1 of %2").arg(diff_it).arg(umax)));
     Case c = thin_plate();
@@ -437,7 +540,16 @@ class SparseTest : public QObject {
   // Automatic switches to CG and still converges when CG fits (the limit at a third of the
   // factor's estimate: CG needs K's values in single precision and seven vectors, a few times
   // less on this model); when not even CG fits, Automatic is refused with CG's estimate.
+  // The envelope factorisation's estimate (its n x n array) is refused the same way.
   void memoryRefusal() {
+    {
+      qputenv("SHELLSPH_MEMORY_LIMIT", "200000");  // 0.2 MB
+      const Solved e = solve_plate(solve::LinearSolver::Direct, 1);
+      qunsetenv("SHELLSPH_MEMORY_LIMIT");
+      QVERIFY(e.rep.failed);
+      QVERIFY2(e.rep.message.find("estimated") != std::string::npos, e.rep.message.c_str());
+    }
+    qputenv("SHELLSPH_ENVELOPE_EQUATIONS", "0");  // the rest on CHOLMOD's symbolic analysis
     const Solved free_run = solve_plate(solve::LinearSolver::Automatic, 1);
     QCOMPARE(free_run.rep.solver, std::string("cholmod"));
     const double factor = free_run.rep.factor_bytes;
@@ -459,6 +571,7 @@ class SparseTest : public QObject {
     qunsetenv("SHELLSPH_MEMORY_LIMIT");
     QVERIFY2(a.rep.converged, a.rep.message.c_str());
     QCOMPARE(a.rep.solver, std::string("cg"));
+    qunsetenv("SHELLSPH_ENVELOPE_EQUATIONS");
     double umax = 0, diff = 0;
     for (std::size_t i = 0; i < a.u.size(); ++i)
       umax = std::max(umax, norm(free_run.u[i])),
