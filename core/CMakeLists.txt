@@ -1,7 +1,7 @@
 # shellsph_core: the numerics. Eigen, HDF5 (shellsph_hdf5, ../CMakeLists.txt), CHOLMOD and
 # nlohmann_json only: no Qt, no VTK (enforced by tests/core/include_direction test).
 file(GLOB_RECURSE CORE_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp)
-list(FILTER CORE_SOURCES EXCLUDE REGEX "/(io/gmsh|solve/cholmod)_module\\.cpp$")  # modules (below)
+list(FILTER CORE_SOURCES EXCLUDE REGEX "/(io/gmsh|solve/cholmod|solve/envelope)_module\\.cpp$")  # modules (below)
 add_library(shellsph_core STATIC ${CORE_SOURCES})
 target_include_directories(shellsph_core PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(shellsph_core
@@ -29,6 +29,19 @@ set_source_files_properties(${CMAKE_CURRENT_SOURCE_DIR}/solve/spd_solver.cpp PRO
   COMPILE_DEFINITIONS "SHELLSPH_CHOLMOD_MODULE_DIR=\"${PROJECT_BINARY_DIR}\"")
 target_link_libraries(shellsph_core PRIVATE ${CMAKE_DL_LIBS})
 add_dependencies(shellsph_core shellsph_cholmod)
+# The envelope Cholesky's arithmetic for AVX2 and FMA (solve/envelope_kernel.hpp), loaded where
+# the processor has both; hidden symbols keep its Eigen kernels from those of the core.
+if(CMAKE_SYSTEM_PROCESSOR MATCHES "x86_64|AMD64")
+  shellsph_add_module(shellsph_envelope_avx2 ${CMAKE_CURRENT_SOURCE_DIR}/solve/envelope_module.cpp
+                      ${CMAKE_CURRENT_SOURCE_DIR}/solve/envelope_kernel.cpp)
+  target_include_directories(shellsph_envelope_avx2 PRIVATE ${PROJECT_SOURCE_DIR})
+  target_link_libraries(shellsph_envelope_avx2 PRIVATE Eigen3::Eigen)
+  target_compile_options(shellsph_envelope_avx2 PRIVATE -mavx2 -mfma -fvisibility=hidden
+                                                        -fvisibility-inlines-hidden)
+  set_source_files_properties(${CMAKE_CURRENT_SOURCE_DIR}/solve/envelope.cpp PROPERTIES
+    COMPILE_DEFINITIONS "SHELLSPH_ENVELOPE_MODULE_DIR=\"${PROJECT_BINARY_DIR}\"")
+  add_dependencies(shellsph_core shellsph_envelope_avx2)
+endif()
 
 # Gmsh (Debian libgmsh-dev, no CMake package): CAD, .geo and .msh import and remeshing
 # (core/io/mesh_import_gmsh.cpp). Without it those formats are refused with a clear message.

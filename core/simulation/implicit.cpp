@@ -30,8 +30,8 @@ namespace {
 #endif
 
 // k = C^T C for C of 8 rows and n columns given by its rows (c + r * n), k column-major n x n:
-// the upper triangle column by column, then mirrored. Cloned for AVX2 and the baseline with the
-// same operations in the same order (no FMA), so either gives the same bits.
+// the upper triangle column by column, the lower one left zero. Cloned for AVX2 and the baseline
+// with the same operations in the same order (no FMA), so either gives the same bits.
 SHELLSPH_CLONES void product_columns(const double* c, int n, double* k) {
   const double *c0 = c, *c1 = c + n, *c2 = c + 2 * n, *c3 = c + 3 * n, *c4 = c + 4 * n,
                *c5 = c + 5 * n, *c6 = c + 6 * n, *c7 = c + 7 * n;
@@ -43,18 +43,19 @@ SHELLSPH_CLONES void product_columns(const double* c, int n, double* k) {
       col[i] = ((c0[i] * a0 + c1[i] * a1) + (c2[i] * a2 + c3[i] * a3)) +
                ((c4[i] * a4 + c5[i] * a5) + (c6[i] * a6 + c7[i] * a7));
   }
-  for (int j = 0; j < n; ++j)
-    for (int i = 0; i < j; ++i)
-      k[static_cast<std::ptrdiff_t>(i) * n + j] = k[static_cast<std::ptrdiff_t>(j) * n + i];
+  for (int j = 0; j < n; ++j) {  // the lower triangle zero (LocalMatrix reads the upper one)
+    double* col = k + static_cast<std::ptrdiff_t>(j) * n;
+    for (int i = j + 1; i < n; ++i) col[i] = 0;
+  }
 }
 
 // k = B^T D B for the strain vector (E11, E22, 2E12, K11, K22, 2K12, G1, G2) and the isotropic
 // D = diag(cm P, cb P, cs, cs), P = [1 nu 0; nu 1 0; 0 0 (1 - nu) / 2]. Written D = L L^T (per
 // block L^T = sqrt(c) [1 nu 0; 0 sqrt(1 - nu^2) 0; 0 0 sqrt((1 - nu) / 2)]), k = C^T C with
-// C = L^T B, of which only the upper triangle is multiplied and then mirrored: half the
-// multiplications of B^T (D B), the stress points' largest cost in the assembly
-// (product_columns). Where D has
-// no such factor (a negative modulus or weight, |nu| >= 1) the product is formed directly.
+// C = L^T B, of which only the upper triangle is multiplied (LocalMatrix reads no more): half
+// the multiplications of B^T (D B), the stress points' largest cost in the assembly
+// (product_columns). Where D has no such factor (a negative modulus or weight, |nu| >= 1) the
+// product is formed directly.
 void material_product(const Eigen::Matrix<double, 8, Eigen::Dynamic>& B, double cm, double cb,
                       double cs, double nu, Eigen::MatrixXd& k) {
   const int n = static_cast<int>(B.cols());
@@ -399,6 +400,7 @@ Eigen::MatrixXd Solver::dense_tangent(bool exact) {
     const NeighbourList& E = *L.elements;
     for (std::size_t e = 0; e + 1 < E.offset.size(); ++e) {
       local(static_cast<int>(e), k);
+      solve::mirror_upper(k);
       dofs.clear();
       for (int q = E.offset[e]; q < E.offset[e + 1]; ++q)
         for (int d = first[E.index[q]]; d < first[E.index[q] + 1]; ++d) dofs.push_back(d);

@@ -118,7 +118,8 @@ void Assembler::set_elimination(const Elimination& e) {
 // A stress point none of whose particles has a slave: each particle's reduced dofs are its full
 // dofs (consecutive), so in every column the rows of one particle block are one contiguous run
 // of K's values. The additions come in the order of the general path (local columns, then local
-// rows), so every entry sums bitwise the same.
+// rows), so every entry sums bitwise the same. Only kf's upper triangle is read (LocalMatrix): a
+// block whose rows come after its column in the local order is read from its transpose.
 void Assembler::add_plain(int s, const Eigen::MatrixXd& kf, std::vector<Block>& blk) {
   const std::vector<int>& rf = e_->reduced_first();
   int ob = 0;
@@ -142,6 +143,12 @@ void Assembler::add_plain(int s, const Eigen::MatrixXd& kf, std::vector<Block>& 
       for (const Block& bl : blk) {
         const int rows = bl.a < b ? bl.n : cb + 1;
         double* to = col + bl.start;
+        if (bl.offset > ob) {  // below the diagonal: kf(ob + cb, offset + r) instead
+          const double* from =
+              kf.data() + static_cast<std::ptrdiff_t>(bl.offset) * kf.rows() + ob + cb;
+          for (int r = 0; r < rows; ++r) to[r] += from[static_cast<std::ptrdiff_t>(r) * kf.rows()];
+          continue;
+        }
         const double* from = kc + bl.offset;
         if (rows == 5) {  // a particle of 3 translations and 2 rotations: the common block
           to[0] += from[0], to[1] += from[1], to[2] += from[2], to[3] += from[3];
@@ -153,6 +160,12 @@ void Assembler::add_plain(int s, const Eigen::MatrixXd& kf, std::vector<Block>& 
     }
     ob += nb;
   }
+}
+
+void mirror_upper(Eigen::MatrixXd& k) {
+  const Eigen::Index n = k.rows();
+  for (Eigen::Index j = 0; j < n; ++j)
+    for (Eigen::Index i = j + 1; i < n; ++i) k(i, j) = k(j, i);
 }
 
 void Assembler::add(int first, int last, const LocalMatrix& local) {
@@ -248,6 +261,7 @@ const UpperCsc& Assembler::assemble(const LocalMatrix& local) {
               ts(static_cast<int>(i), loc[e.expansion_dof(k)]) += e.expansion_coef(k);
           }
           for (int m : red) loc[m] = -1;
+          mirror_upper(kf);
           kr.noalias() = ts.transpose() * (kf * ts);
           km = &kr;
         }

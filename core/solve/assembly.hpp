@@ -18,8 +18,13 @@
 namespace shellsph::solve {
 
 // The local matrix of stress point s on the full dofs of its support particles, in the order
-// of `particles` (each particle's dofs consecutive, as in `first`).
+// of `particles` (each particle's dofs consecutive, as in `first`). Symmetric: only its upper
+// triangle is read (the stiffness's own leaves the lower one zero); mirror_upper completes it
+// where the whole matrix is needed.
 using LocalMatrix = std::function<void(int s, Eigen::MatrixXd& k)>;
+
+// k's lower triangle from its upper one.
+void mirror_upper(Eigen::MatrixXd& k);
 
 class Assembler {
  public:

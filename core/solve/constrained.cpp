@@ -297,6 +297,7 @@ void ConstrainedSolve::solve(const std::vector<double>& r, const std::vector<dou
             dofs.push_back(d), touches = touches || p_[d] != 0;
         if (!touches) continue;
         local_(s, k);
+        mirror_upper(k);
         for (std::size_t i = 0; i < dofs.size(); ++i)
           for (std::size_t j = 0; j < dofs.size(); ++j) rhs_[dofs[i]] -= k(i, j) * p_[dofs[j]];
       }

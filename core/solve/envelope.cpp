@@ -1,6 +1,11 @@
 #include "core/solve/envelope.hpp"
 
 #include <algorithm>
+#include <dlfcn.h>
+#include <string>
+
+#include "core/io/module_loader.hpp"
+#include "core/solve/envelope_kernel.hpp"
 
 namespace shellsph::solve {
 namespace {
@@ -9,26 +14,11 @@ namespace {
 // and 5.3 with 64 (a prototype of this loop).
 constexpr int kBlock = 32;
 
-// The pattern's graph in compressed rows, both triangles, no diagonal.
+// A graph in compressed rows (both directions, no loops).
 struct Graph {
   std::vector<int> offset, index;
   int degree(int v) const { return offset[v + 1] - offset[v]; }
 };
-
-Graph graph_of(const UpperCsc& k) {
-  Graph g;
-  g.offset.assign(k.n + 1, 0);
-  for (int j = 0; j < k.n; ++j)
-    for (int p = k.colptr[j]; p < k.colptr[j + 1]; ++p)
-      if (k.row[p] != j) ++g.offset[k.row[p] + 1], ++g.offset[j + 1];
-  for (int v = 0; v < k.n; ++v) g.offset[v + 1] += g.offset[v];
-  g.index.resize(g.offset[k.n]);
-  std::vector<int> fill(g.offset.begin(), g.offset.end() - 1);
-  for (int j = 0; j < k.n; ++j)
-    for (int p = k.colptr[j]; p < k.colptr[j + 1]; ++p)
-      if (k.row[p] != j) g.index[fill[k.row[p]]++] = j, g.index[fill[j]++] = k.row[p];
-  return g;
-}
 
 // Breadth-first search from s over the unnumbered vertices (level < 0 on entry), appending them
 // to `order` in Cuthill-McKee order (each vertex's new neighbours by increasing degree, ties by
@@ -68,9 +58,11 @@ void levels_from(const Graph& g, int s, const std::vector<int>& numbered, std::v
 
 }  // namespace
 
-std::vector<int> reverse_cuthill_mckee(const UpperCsc& k) {
-  const Graph g = graph_of(k);
-  const int n = k.n;
+namespace {
+
+// Reverse Cuthill-McKee order of a graph's vertices (see reverse_cuthill_mckee).
+std::vector<int> rcm_of(const Graph& g) {
+  const int n = static_cast<int>(g.offset.size()) - 1;
   std::vector<int> order, level(n, -1), trial_level(n, -1), seen;
   order.reserve(n);
   for (int v0 = 0; v0 < n; ++v0) {
@@ -96,6 +88,64 @@ std::vector<int> reverse_cuthill_mckee(const UpperCsc& k) {
     cuthill_mckee(g, s, level, order);
   }
   std::reverse(order.begin(), order.end());
+  return order;
+}
+
+}  // namespace
+
+std::vector<int> reverse_cuthill_mckee(const UpperCsc& k) {
+  const int n = k.n;
+  // Supervariables: runs of consecutive equations with the same couplings (a particle's dofs
+  // in the assembler's stiffness). Column j joins column j - 1 when its rows above the diagonal
+  // are j - 1's and j - 1 itself, and when rows j - 1 and j appear in the same later columns
+  // (compared by count and a sum of hashed column numbers: a collision can only merge two
+  // equations that are not alike, which costs envelope, never correctness, the envelope being
+  // taken from the true pattern). The graph of supervariables is some 25 times smaller.
+  std::vector<int> count(n, 0);
+  std::vector<std::uint64_t> hash(n, 0);
+  auto mix = [](int c) {
+    std::uint64_t x = static_cast<std::uint64_t>(c) * 0x9E3779B97F4A7C15ull;
+    return x ^ (x >> 29);
+  };
+  for (int c = 0; c < n; ++c)
+    for (int p = k.colptr[c]; p < k.colptr[c + 1]; ++p)
+      if (k.row[p] != c) ++count[k.row[p]], hash[k.row[p]] += mix(c);
+  std::vector<int> sv(n), sv_first{0};
+  for (int j = 0; j < n; ++j) {
+    bool join = j > 0;
+    if (join) {
+      const int a0 = k.colptr[j - 1], a1 = k.colptr[j], b0 = k.colptr[j], b1 = k.colptr[j + 1];
+      join = b1 - b0 == a1 - a0 + 1 && k.row[b1 - 1] == j &&
+             std::equal(k.row.begin() + a0, k.row.begin() + a1, k.row.begin() + b0) &&
+             count[j - 1] == count[j] + 1 && hash[j - 1] - mix(j) == hash[j];
+    }
+    if (!join && j > 0) sv_first.push_back(j);
+    sv[j] = static_cast<int>(sv_first.size()) - 1;
+  }
+  const int ns = static_cast<int>(sv_first.size());
+  sv_first.push_back(n);
+  // The supervariables' graph from each one's last column (the others' patterns are in it).
+  std::vector<std::pair<int, int>> edge;
+  for (int t = 0; t < ns; ++t) {
+    const int c = sv_first[t + 1] - 1;
+    int previous = t;  // rows are sorted: a supervariable's rows come together
+    for (int p = k.colptr[c]; p < k.colptr[c + 1]; ++p) {
+      const int u = sv[k.row[p]];
+      if (u != t && u != previous) edge.push_back({u, t}), edge.push_back({t, u});
+      previous = u;
+    }
+  }
+  std::sort(edge.begin(), edge.end());
+  edge.erase(std::unique(edge.begin(), edge.end()), edge.end());
+  Graph g;
+  g.offset.assign(ns + 1, 0);
+  g.index.reserve(edge.size());
+  for (auto [a, b] : edge) ++g.offset[a + 1], g.index.push_back(b);
+  for (int t = 0; t < ns; ++t) g.offset[t + 1] += g.offset[t];
+  std::vector<int> order;
+  order.reserve(n);
+  for (int t : rcm_of(g))
+    for (int j = sv_first[t]; j < sv_first[t + 1]; ++j) order.push_back(j);
   return order;
 }
 
@@ -145,25 +195,41 @@ void EnvelopeCholesky::permuted_matrix(const UpperCsc& k, Eigen::MatrixXd& m) co
     }
 }
 
+namespace {
+
+// The factorisation's arithmetic: the AVX2 and FMA build of the module when the processor has
+// both and the module loads (once per process), else the core's own.
+using Factor = int (*)(double*, int, const int*, int);
+Factor envelope_factor() {
+  static const Factor f = [] {
+#if defined(__x86_64__) && defined(__GNUC__)
+    if (__builtin_cpu_supports("avx2") && __builtin_cpu_supports("fma")) {
+#ifdef SHELLSPH_ENVELOPE_MODULE_DIR
+      const char* build_dir = SHELLSPH_ENVELOPE_MODULE_DIR;
+#else
+      const char* build_dir = nullptr;
+#endif
+      std::string why;
+      const EnvelopeModuleApi* api = io::open_module_api<EnvelopeModuleApi>(
+          SHELLSPH_ENVELOPE_MODULE_FILE, build_dir, RTLD_NOW | RTLD_LOCAL,
+          SHELLSPH_ENVELOPE_MODULE_ENTRY, "envelope module",
+          [](const EnvelopeModuleApi& a) { return a.version == kEnvelopeModuleVersion; }, why);
+      if (api) return api->factor;
+    }
+#endif
+    return &envelope_factor_blocks;
+  }();
+  return f;
+}
+
+}  // namespace
+
 bool EnvelopeCholesky::factorise(const UpperCsc& k, int& failed) {
   analyse(k);
   permuted_matrix(k, l_);
-  failed = -1;
-  for (int c = 0; c < n_; c += kBlock) {
-    const int b = std::min(kBlock, n_ - c);
-    const int m = std::max(last_[c + b - 1] + 1, c + b) - (c + b);
-    auto a11 = l_.block(c, c, b, b);
-    const Eigen::Index bad = Eigen::internal::llt_inplace<double, Eigen::Lower>::unblocked(a11);
-    if (bad >= 0) {
-      failed = order_[c + static_cast<int>(bad)];
-      return false;
-    }
-    if (m == 0) continue;
-    auto a21 = l_.block(c + b, c, m, b);
-    a11.adjoint().triangularView<Eigen::Upper>().solveInPlace<Eigen::OnTheRight>(a21);
-    l_.block(c + b, c + b, m, m).selfadjointView<Eigen::Lower>().rankUpdate(a21, -1.0);
-  }
-  return true;
+  const int bad = envelope_factor()(l_.data(), n_, last_.data(), kBlock);
+  failed = bad >= 0 ? order_[bad] : -1;
+  return bad < 0;
 }
 
 void EnvelopeCholesky::solve(const double* b, double* x) const {

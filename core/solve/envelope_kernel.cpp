@@ -1,0 +1,24 @@
+#include "core/solve/envelope_kernel.hpp"
+
+#include <Eigen/Dense>
+#include <algorithm>
+
+namespace shellsph::solve {
+
+int envelope_factor_blocks(double* a, int n, const int* last, int block) {
+  Eigen::Map<Eigen::MatrixXd> l(a, n, n);
+  for (int c = 0; c < n; c += block) {
+    const int b = std::min(block, n - c);
+    const int m = std::max(last[c + b - 1] + 1, c + b) - (c + b);
+    auto a11 = l.block(c, c, b, b);
+    const Eigen::Index bad = Eigen::internal::llt_inplace<double, Eigen::Lower>::unblocked(a11);
+    if (bad >= 0) return c + static_cast<int>(bad);
+    if (m == 0) continue;
+    auto a21 = l.block(c + b, c, m, b);
+    a11.adjoint().triangularView<Eigen::Upper>().solveInPlace<Eigen::OnTheRight>(a21);
+    l.block(c + b, c + b, m, m).selfadjointView<Eigen::Lower>().rankUpdate(a21, -1.0);
+  }
+  return -1;
+}
+
+}  // namespace shellsph::solve

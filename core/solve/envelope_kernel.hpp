@@ -1,0 +1,25 @@
+#pragma once
+// The arithmetic of the envelope Cholesky (envelope.hpp) on raw memory, so that it can be built
+// twice: into the core for any x86-64, and into the module libshellsph_envelope_avx2.so with
+// AVX2 and FMA (Eigen's kernels for 4-wide vectors with fused multiply-add: the roof's 700
+// equations factorised in about a third of the instructions), which the core loads when the
+// processor has both. The module's results agree with the core's to round-off, not bitwise.
+
+namespace shellsph::solve {
+
+constexpr int kEnvelopeModuleVersion = 1;
+
+// L L^T of the n x n column-major array a (the lower triangle; the upper is not read) in
+// column blocks of `block`: the rows past last[j] have no entry in columns <= j. Returns -1, or
+// the first column (0-based) whose pivot is not positive.
+int envelope_factor_blocks(double* a, int n, const int* last, int block);
+
+struct EnvelopeModuleApi {
+  int version;
+  int (*factor)(double* a, int n, const int* last, int block);
+};
+
+}  // namespace shellsph::solve
+
+#define SHELLSPH_ENVELOPE_MODULE_ENTRY "shellsph_envelope_module_api"
+#define SHELLSPH_ENVELOPE_MODULE_FILE "libshellsph_envelope_avx2.so"
