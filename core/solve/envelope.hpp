@@ -32,6 +32,7 @@ class EnvelopeCholesky {
   void permuted_matrix(const UpperCsc& k, Eigen::MatrixXd& m) const;
   const std::vector<int>& order() const { return order_; }   // position -> equation
   const std::vector<int>& position() const { return pos_; }  // equation -> position
+  const std::vector<int>& last() const { return last_; }     // see envelope_factor_blocks
 
  private:
   int n_ = -1;

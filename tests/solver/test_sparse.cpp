@@ -18,6 +18,7 @@
 #include "core/solve/coarse_space.hpp"
 #include "core/solve/constrained.hpp"
 #include "core/solve/envelope.hpp"
+#include "core/solve/envelope_kernel.hpp"
 
 using namespace shellsph;
 
@@ -451,6 +452,32 @@ class SparseTest : public QObject {
           qPrintable(
               QString("%1 equations: %2 of %3").arg(k.n).arg(err).arg(ref.cwiseAbs().maxCoeff())));
       QVERIFY(e.entries() < 0.5 * k.n * (k.n + 1.0) || k.n == 1);
+    }
+    // The arithmetic of the core's build (envelope_kernel.cpp, any x86-64) against the one the
+    // factorisation used (the AVX2 and FMA module where the processor has both): the same
+    // solution to round-off (1e-13 of its largest entry; measured 2e-16 of 0.89 here).
+    {
+      const solve::UpperCsc k = shuffled_grid(40, 30, 1, 5u);
+      solve::EnvelopeCholesky e;
+      int failed = 0;
+      QVERIFY(e.factorise(k, failed));
+      Eigen::MatrixXd a;
+      e.permuted_matrix(k, a);
+      Eigen::MatrixXd ref = a;
+      QCOMPARE(solve::envelope_factor_blocks(ref.data(), k.n, e.last().data(), 32), -1);
+      std::vector<double> b(k.n), x(k.n);
+      for (int i = 0; i < k.n; ++i) b[i] = std::sin(0.7 * i);
+      e.solve(b.data(), x.data());
+      Eigen::VectorXd y(k.n);
+      for (int i = 0; i < k.n; ++i) y[e.position()[i]] = b[i];
+      ref.triangularView<Eigen::Lower>().solveInPlace(y);
+      ref.triangularView<Eigen::Lower>().transpose().solveInPlace(y);
+      double err = 0, xmax = 0;
+      for (int i = 0; i < k.n; ++i)
+        err = std::max(err, std::abs(x[i] - y[e.position()[i]])),
+        xmax = std::max(xmax, std::abs(x[i]));
+      qInfo("envelope: the core's arithmetic and the one in use differ by %.3g of %.3g", err, xmax);
+      QVERIFY2(err <= 1e-13 * xmax, qPrintable(QString("%1 of %2").arg(err).arg(xmax)));
     }
     solve::UpperCsc d;
     d.n = 50;
