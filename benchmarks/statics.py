@@ -23,6 +23,10 @@ Parts (names for --only):
               `shellsph --version`, which loads the GUI and rendering module
   threads     the explicit step on a shared machine: the shipped cap (0.2 ms of it) with 1 and 2
               threads, OpenMP waiting passively (the default of shellsph) and actively
+  direct      the two direct factorisations on the same systems, 600 to 3,500 equations: the
+              envelope Cholesky against CHOLMOD (SHELLSPH_ENVELOPE_EQUATIONS), whole-process
+              CPU (median of 5) and the log's CPU of ordering and factorisation; CHOLMOD's
+              includes loading its module
   cap         snap-through of a shallow clamped spherical cap under follower pressure by arc
               length (Crisfield, Riks): limit pressure against the exact axisymmetric shell of
               tests/solver/cap_reference.hpp (its value printed by the test program
@@ -51,9 +55,9 @@ def load():
     return os.getloadavg()[0]
 
 
-def run_child(cmd, cwd=None, threads=1, wait=None):
+def run_child(cmd, cwd=None, threads=1, wait=None, extra_env=None):
     """Runs cmd; returns (stdout+stderr, cpu seconds, wall seconds, peak RSS bytes)."""
-    env = dict(os.environ, OMP_NUM_THREADS=str(threads))
+    env = dict(os.environ, OMP_NUM_THREADS=str(threads), **(extra_env or {}))
     if wait:
         env["OMP_WAIT_POLICY"] = wait
     env.pop("DISPLAY", None)
@@ -276,6 +280,41 @@ def part_startup(exe, lines):
                  f"module to print its libraries' versions (as `gui`, `render` and `run --snapshot` do): "
                  f"{vcpu:.2f} s, {vrss / 1e6:.0f} MB.\n")
     print(lines[-1], file=sys.stderr, flush=True)
+
+
+def part_direct(exe, lines):
+    lines.append("### The two direct factorisations\n")
+    lines.append("The same linear systems factorised in their envelope (reverse Cuthill-McKee; "
+                 "`SHELLSPH_ENVELOPE_EQUATIONS` above the size) and by CHOLMOD (`SHELLSPH_ENVELOPE_EQUATIONS=0`; "
+                 "its time includes loading its module and METIS ordering). Whole process: CPU of the run, "
+                 "one thread, median of 5; factor: the log's CPU of ordering, symbolic analysis and "
+                 "factorisation. The default sends systems of at most 2,000 equations to the envelope.\n")
+    lines.append("| case | equations | envelope: run [ms] | factor [ms] | array [MB] | CHOLMOD: run [ms] | factor [ms] | load avg |")
+    lines.append("|---|---|---|---|---|---|---|---|")
+    pattern = re.compile(r"(\d+) equations.*?: ([0-9.e+]+) entries in L, ([0-9.]+) MB.*?ordering and symbolic analysis "
+                         r"([0-9.e-]+) s, factorisation ([0-9.e-]+) s")
+    plate = {"analysis.static_method": "implicit", "analysis.nonlinear": "false"}
+    runs = [("clamped_plate.json", dict(plate, **{"discretisation.spacing": h}), "plate", h) for h in (0.05, 0.035, 0.025)]
+    runs += [("scordelis_lo_roof.json", {"discretisation.spacing": h}, "roof", h) for h in (0.6, 0.4)]
+    runs += [("pinched_cylinder.json", {"discretisation.spacing": h}, "pinched cylinder", h) for h in (19.6, 14.7)]
+    for case, sets, name, h in runs:
+        la = load()
+        row = {}
+        for which, size in (("envelope", "1000000"), ("cholmod", "0")):
+            cmd = [exe, "run", os.path.join(CASES, case)]
+            for k, v in sets.items():
+                cmd += ["--set", f"{k}={v}"]
+            results = [run_child(cmd, extra_env={"SHELLSPH_ENVELOPE_EQUATIONS": size}) for _ in range(5)]
+            cpu = sorted(r[1] for r in results)[2]
+            m = pattern.search(results[0][0])
+            if not m:
+                raise RuntimeError("no factorisation in the log of " + " ".join(cmd) + "\n" + results[0][0][-2000:])
+            factor = sorted(float(pattern.search(r[0]).group(4)) + float(pattern.search(r[0]).group(5)) for r in results)[2]
+            row[which] = (cpu, factor, int(m.group(1)), float(m.group(3)))
+        e, c = row["envelope"], row["cholmod"]
+        lines.append(f"| {name}, spacing {h:g} | {e[2]} | {1e3 * e[0]:.1f} | {1e3 * e[1]:.1f} | {e[3]:.1f} | "
+                     f"{1e3 * c[0]:.1f} | {1e3 * c[1]:.1f} | {la:.1f} |")
+        print(lines[-1], file=sys.stderr, flush=True)
 
 
 def part_ratio(exe, lines):
@@ -528,7 +567,7 @@ def part_cap(exe, lines, reference_program):
 def main():
     exe = os.path.abspath(sys.argv[1])
     args = dict(zip(sys.argv[2::2], sys.argv[3::2]))
-    only = args.get("--only", "startup,scaling,ratio,cantilever,methods,threads,cap").split(",")
+    only = args.get("--only", "startup,scaling,direct,ratio,cantilever,methods,threads,cap").split(",")
     cap_reference = args.get("--cap-reference",
                              os.path.join(os.path.dirname(exe), "tests", "solver", "solver_cap_reference"))
     if any(p in only for p in ("ratio",)) and not shutil.which("ccx"):
@@ -536,7 +575,8 @@ def main():
                  "or leave the part out (--only scaling,cantilever,methods,threads)")
     # Date and machine: the header of the document this goes into (tools/report.py).
     lines = [f"Printed by `benchmarks/statics.py`; load average at start {load():.1f}.", ""]
-    for name, fn in (("startup", part_startup), ("scaling", part_scaling), ("ratio", part_ratio), ("cantilever", part_cantilever),
+    for name, fn in (("startup", part_startup), ("scaling", part_scaling), ("direct", part_direct),
+                     ("ratio", part_ratio), ("cantilever", part_cantilever),
                      ("methods", part_methods), ("threads", part_threads),
                      ("cap", lambda e, l: part_cap(e, l, cap_reference))):
         if name in only:
