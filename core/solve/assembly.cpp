@@ -120,6 +120,10 @@ void Assembler::set_elimination(const Elimination& e) {
 // of K's values. The additions come in the order of the general path (local columns, then local
 // rows), so every entry sums bitwise the same. Only kf's upper triangle is read (LocalMatrix): a
 // block whose rows come after its column in the local order is read from its transpose.
+namespace {
+constexpr int kMaxParticleDofs = 6;  // 3 translations and at most 3 rotations
+}  // namespace
+
 void Assembler::add_plain(int s, const Eigen::MatrixXd& kf, std::vector<Block>& blk) {
   const std::vector<int>& rf = e_->reduced_first();
   int ob = 0;
@@ -137,24 +141,37 @@ void Assembler::add_plain(int s, const Eigen::MatrixXd& kf, std::vector<Block>& 
       }
       oa += na;
     }
-    for (int cb = 0; cb < nb; ++cb) {
-      double* col = k_.value.data() + k_.colptr[rf[b] + cb];
-      const double* kc = kf.data() + static_cast<std::ptrdiff_t>(ob + cb) * kf.rows();
-      for (const Block& bl : blk) {
-        const int rows = bl.a < b ? bl.n : cb + 1;
-        double* to = col + bl.start;
-        if (bl.offset > ob) {  // below the diagonal: kf(ob + cb, offset + r) instead
+    // Block by block, its columns in turn (one block's columns are runs at the same offset in
+    // consecutive columns of K).
+    if (nb > kMaxParticleDofs) throw std::logic_error("Assembler: a particle of more than 6 dofs");
+    double* col[kMaxParticleDofs];
+    const double* kc[kMaxParticleDofs];
+    for (int cb = 0; cb < nb; ++cb)
+      col[cb] = k_.value.data() + k_.colptr[rf[b] + cb],
+      kc[cb] = kf.data() + static_cast<std::ptrdiff_t>(ob + cb) * kf.rows();
+    for (const Block& bl : blk) {
+      if (bl.offset > ob) {  // below the diagonal: kf(ob + cb, offset + r) instead
+        for (int cb = 0; cb < nb; ++cb) {
+          const int rows = bl.a < b ? bl.n : cb + 1;
           const double* from =
               kf.data() + static_cast<std::ptrdiff_t>(bl.offset) * kf.rows() + ob + cb;
-          for (int r = 0; r < rows; ++r) to[r] += from[static_cast<std::ptrdiff_t>(r) * kf.rows()];
-          continue;
+          for (int r = 0; r < rows; ++r)
+            col[cb][bl.start + r] += from[static_cast<std::ptrdiff_t>(r) * kf.rows()];
         }
-        const double* from = kc + bl.offset;
-        if (rows == 5) {  // a particle of 3 translations and 2 rotations: the common block
-          to[0] += from[0], to[1] += from[1], to[2] += from[2], to[3] += from[3];
-          to[4] += from[4];
-          continue;
+        continue;
+      }
+      if (bl.a < b && bl.n == 5 && nb == 5) {  // 3 translations and 2 rotations: the common block
+        for (int cb = 0; cb < 5; ++cb) {
+          double* to = col[cb] + bl.start;
+          const double* from = kc[cb] + bl.offset;
+          to[0] += from[0], to[1] += from[1], to[2] += from[2], to[3] += from[3], to[4] += from[4];
         }
+        continue;
+      }
+      for (int cb = 0; cb < nb; ++cb) {
+        const int rows = bl.a < b ? bl.n : cb + 1;
+        double* to = col[cb] + bl.start;
+        const double* from = kc[cb] + bl.offset;
         for (int r = 0; r < rows; ++r) to[r] += from[r];
       }
     }
