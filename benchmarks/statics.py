@@ -182,6 +182,14 @@ def ccx_pinched(n):
 
 
 # ---------------------------------------------------------------- parts
+def loglog_slope(pts):
+    """Least-squares slope of log(time) against log(particles) of (particles, time) pairs."""
+    xs = [math.log(p) for p, _ in pts]
+    ys = [math.log(c) for _, c in pts]
+    mx, my = sum(xs) / len(xs), sum(ys) / len(ys)
+    return sum((x - mx) * (y - my) for x, y in zip(xs, ys)) / sum((x - mx) ** 2 for x in xs)
+
+
 def part_scaling(exe, lines):
     lines.append("### Linear statics at scale\n")
     lines.append("Thin clamped plate (a = 1 m, d/a = 0.01, 1 MPa, all four edges clamped), whole model of "
@@ -214,12 +222,26 @@ def part_scaling(exe, lines):
         lines.append(f"| {np_} | {eq} | {nnz:.3g} | {fac} | {cpu:.2f} | {phases} | {wall:.2f} | {rss / 1e6:.0f} MB | "
                      f"{rss / np_ / 1e3:.0f} kB | {tables} | {la:.1f} |")
         print(lines[-1], file=sys.stderr, flush=True)
-    if len(pts) >= 2:
-        xs = [math.log(p) for p, _ in pts]
-        ys = [math.log(c) for _, c in pts]
-        mx, my = sum(xs) / len(xs), sum(ys) / len(ys)
-        slope = sum((x - mx) * (y - my) for x, y in zip(xs, ys)) / sum((x - mx) ** 2 for x in xs)
-        lines.append(f"\nLog-log slope of CPU time against particles ({pts[0][0]} to {pts[-1][0]}): **{slope:.2f}**.\n")
+    lines.append(f"\nLog-log slope of CPU time against particles ({pts[0][0]} to {pts[-1][0]}): "
+                 f"**{loglog_slope(pts):.2f}**.\n")
+    # The same sweep with the iterative solver (CG with the two-level preconditioner), one thread.
+    lines.append("The same models with `analysis.linear_solver = iterative` (conjugate gradients, IC(0) and a "
+                 "coarse level), one thread:\n")
+    lines.append("| particles | CPU [s] | wall [s] | peak memory | per particle | CG iterations | load avg |")
+    lines.append("|---|---|---|---|---|---|---|")
+    its_pts = []
+    for n in (32, 45, 71, 100, 141):
+        la = load()
+        js, out, cpu, wall, rss = shellsph(exe, os.path.join(CASES, "clamped_plate.json"),
+                                           dict(plate(n), **{"analysis.linear_solver": "iterative"}))
+        its = re.search(r"; CG (\d+) iterations in all", out)
+        np_ = js["particles"]
+        its_pts.append((np_, cpu))
+        lines.append(f"| {np_} | {cpu:.2f} | {wall:.2f} | {rss / 1e6:.0f} MB | {rss / np_ / 1e3:.0f} kB | "
+                     f"{its.group(1) if its else '?'} | {la:.1f} |")
+        print(lines[-1], file=sys.stderr, flush=True)
+    lines.append(f"\nLog-log slope of CPU time against particles with the iterative solver ({its_pts[0][0]} to "
+                 f"{its_pts[-1][0]}): **{loglog_slope(its_pts):.2f}**.\n")
     # The wall-time goal with the machine's two cores (the default team; the factorisation's BLAS
     # then runs on both, core/solve/spd_solver.hpp threaded_flops).
     la = load()
