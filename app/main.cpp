@@ -195,7 +195,9 @@ bool strict_overcommit() {
   return c != '0' && c != '1';
 }
 
-void* heap_spacer = nullptr;  // kept to the end of the process (use_huge_pages)
+// Kept to the end of the process (use_huge_pages); volatile: a block whose address nothing reads
+// would otherwise be optimised away with its malloc.
+void* volatile heap_spacer = nullptr;
 
 void use_huge_pages() {
   constexpr std::size_t kHeapReserve = std::size_t(1) << 30, kLargeBlock = std::size_t(256) << 20;

@@ -22,8 +22,8 @@ struct Graph {
 
 // Breadth-first search from s over the unnumbered vertices (level < 0 on entry), appending them
 // to `order` in Cuthill-McKee order (each vertex's new neighbours by increasing degree, ties by
-// index); returns the index in `order` where this search began. `level` gets the distances.
-std::size_t cuthill_mckee(const Graph& g, int s, std::vector<int>& level, std::vector<int>& order) {
+// index). `level` gets the distances, which number the vertices.
+void cuthill_mckee(const Graph& g, int s, std::vector<int>& level, std::vector<int>& order) {
   const std::size_t begin = order.size();
   level[s] = 0, order.push_back(s);
   std::vector<int> fresh;
@@ -37,11 +37,11 @@ std::size_t cuthill_mckee(const Graph& g, int s, std::vector<int>& level, std::v
     });
     order.insert(order.end(), fresh.begin(), fresh.end());
   }
-  return begin;
 }
 
-// Distances from s over the vertices not yet numbered (numbered[v] false): `level` (-1 for
-// the rest of the graph), the vertices reached in `seen` in the order found.
+// Distances from s over the vertices not yet numbered (numbered[v] < 0): `level` (-1 for the
+// rest of the graph; the previous search's `seen` are reset), the vertices reached in `seen` in
+// the order found.
 void levels_from(const Graph& g, int s, const std::vector<int>& numbered, std::vector<int>& level,
                  std::vector<int>& seen) {
   for (int v : seen) level[v] = -1;
