@@ -150,11 +150,9 @@ std::vector<int> reverse_cuthill_mckee(const UpperCsc& k) {
 }
 
 void EnvelopeCholesky::analyse(const UpperCsc& k) {
-  std::uint64_t h = 1469598103934665603ull;
-  for (const std::vector<int>* v : {&k.colptr, &k.row})
-    for (int x : *v) h = (h ^ static_cast<std::uint32_t>(x)) * 1099511628211ull;
-  if (n_ == k.n && nnz_ == k.row.size() && hash_ == h) return;
-  n_ = k.n, nnz_ = k.row.size(), hash_ = h;
+  const PatternFingerprint fp = pattern_fingerprint(k);
+  if (fp == pattern_) return;
+  pattern_ = fp, n_ = k.n;
   order_ = reverse_cuthill_mckee(k);
   pos_.assign(n_, 0);
   for (int p = 0; p < n_; ++p) pos_[order_[p]] = p;

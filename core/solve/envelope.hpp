@@ -36,8 +36,7 @@ class EnvelopeCholesky {
 
  private:
   int n_ = -1;
-  std::size_t nnz_ = 0;
-  std::uint64_t hash_ = 0;
+  PatternFingerprint pattern_;  // of the last analysis
   std::vector<int> order_, pos_;
   std::vector<int> last_;  // last_[j]: the last row (permuted) with an entry in columns <= j
   double entries_ = 0, flops_ = 0;

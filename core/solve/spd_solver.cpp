@@ -19,6 +19,15 @@
 
 namespace shellsph::solve {
 
+PatternFingerprint pattern_fingerprint(const UpperCsc& k) {
+  std::uint64_t h = 1469598103934665603ull;
+  auto mix = [&h](const std::vector<int>& v) {
+    for (int x : v) h = (h ^ static_cast<std::uint32_t>(x)) * 1099511628211ull;
+  };
+  mix(k.colptr), mix(k.row);
+  return {k.n, k.row.size(), h};
+}
+
 double available_memory() {
   if (const char* env = std::getenv("SHELLSPH_MEMORY_LIMIT")) {
     char* end = nullptr;
@@ -66,24 +75,6 @@ const CholmodApi& cholmod() {
     throw std::runtime_error("the sparse direct solver (CHOLMOD) could not be loaded (" + why +
                              "): use analysis.linear_solver = iterative");
   return *api;
-}
-
-// What identifies a pattern for reusing its symbolic analysis: size, entries and a 64-bit hash
-// (FNV-1a) of the column pointers and rows, instead of a copy of them (4 bytes per entry).
-struct Fingerprint {
-  int n = -1;
-  std::size_t nnz = 0;
-  std::uint64_t hash = 0;
-  bool operator==(const Fingerprint& o) const { return n == o.n && nnz == o.nnz && hash == o.hash; }
-};
-
-Fingerprint fingerprint(const UpperCsc& k) {
-  std::uint64_t h = 1469598103934665603ull;
-  auto mix = [&h](const std::vector<int>& v) {
-    for (int x : v) h = (h ^ static_cast<std::uint32_t>(x)) * 1099511628211ull;
-  };
-  mix(k.colptr), mix(k.row);
-  return {k.n, k.row.size(), h};
 }
 
 // While it lives, the BLAS runs on one thread unless `threaded` (an OpenMP OpenBLAS takes its
@@ -406,11 +397,11 @@ struct SpdSolver::Impl {
   bool started = false;
   cholmod_common cm;
   cholmod_factor* L = nullptr;
-  Fingerprint pattern;  // of the last analysis
+  PatternFingerprint pattern;  // of the last analysis
   // Indefinite matrices (allow_indefinite): simplicial L D L^T without pivoting, same ordering.
   cholmod_common cm_ldl;
   cholmod_factor* Ld = nullptr;
-  Fingerprint ld_pattern;
+  PatternFingerprint ld_pattern;
   bool use_ldl = false;
   // Iterative: the matrix (the caller's), S = diag(K)^-1/2, U (IC(0) of S K S), CG's vectors
   const UpperCsc* K = nullptr;
@@ -525,7 +516,7 @@ struct SpdSolver::Impl {
   // L D L^T of an indefinite matrix; returns the number of negative pivots, or -1 (zero pivot).
   int factorise_ldl(const UpperCsc& k) {
     cholmod_sparse a = header(k);
-    const Fingerprint fp = fingerprint(k);
+    const PatternFingerprint fp = pattern_fingerprint(k);
     if (!Ld || !(ld_pattern == fp)) {
       if (Ld) cholmod().free_factor(&Ld, &cm_ldl);
       cholmod_sparse p = a;
@@ -577,7 +568,7 @@ FactorEstimate SpdSolver::analyse(const UpperCsc& k) {
     estimate_.factor_bytes = m.envelope.bytes(), estimate_.work_bytes = 0;
     return estimate_;
   }
-  const Fingerprint fp = fingerprint(k);
+  const PatternFingerprint fp = pattern_fingerprint(k);
   if (m.L && m.pattern == fp) return estimate_;
   m.start();
   if (m.L) cholmod().free_factor(&m.L, &m.cm);

@@ -18,6 +18,7 @@
 // number of threads below `threaded_flops` (see there); CG's work is split in two fixed halves
 // (spd_solver.cpp, Halves), the same bits for any team.
 #include <cstddef>
+#include <cstdint>
 #include <memory>
 #include <string>
 #include <vector>
@@ -39,6 +40,19 @@ struct UpperCsc {
            value.capacity() * sizeof(double);
   }
 };
+
+// What identifies a pattern for reusing an analysis of it (CHOLMOD's symbolic one, the
+// envelope's ordering): size, entries and a 64-bit hash (FNV-1a) of the column pointers and
+// rows, instead of a copy of them (4 bytes per entry).
+struct PatternFingerprint {
+  int n = -1;
+  std::size_t nnz = 0;
+  std::uint64_t hash = 0;
+  bool operator==(const PatternFingerprint& o) const {
+    return n == o.n && nnz == o.nnz && hash == o.hash;
+  }
+};
+PatternFingerprint pattern_fingerprint(const UpperCsc& k);
 
 struct FactorEstimate {
   double factor_bytes = 0;  // numerical factor and its integer structure
