@@ -2,6 +2,8 @@
 
 #include <numeric>
 
+#include "core/model/clones.hpp"
+
 namespace shellsph::shell {
 namespace {
 
@@ -37,15 +39,6 @@ inline Measures linear_measures(const Vec3& u1, const Vec3& u2, const Vec3& c, c
           dot(A1, c) + dot(u1, D),
           dot(A2, c) + dot(u2, D)};
 }
-
-// Clones of the two passes for x86-64 with AVX2 (picked at load time when the processor has it)
-// and for the baseline: the same operations in the same order (no FMA, no reassociation), so
-// the results are bitwise the same on either.
-#if defined(__x86_64__) && defined(__GNUC__) && !defined(__clang__)
-#define SHELLSPH_CLONES __attribute__((target_clones("avx2", "default")))
-#else
-#define SHELLSPH_CLONES
-#endif
 
 }  // namespace
 

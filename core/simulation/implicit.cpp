@@ -15,6 +15,7 @@
 #include <cmath>
 #include <sstream>
 
+#include "core/model/clones.hpp"
 #include "core/model/value_range.hpp"
 #include "core/shell/rotation.hpp"
 #include "core/simulation/solver.hpp"
@@ -22,12 +23,6 @@
 
 namespace shellsph {
 namespace {
-
-#if defined(__x86_64__) && defined(__GNUC__) && !defined(__clang__)
-#define SHELLSPH_CLONES __attribute__((target_clones("avx2", "default")))
-#else
-#define SHELLSPH_CLONES
-#endif
 
 // k = C^T C for C of 8 rows and n columns given by its rows (c + r * n), k column-major n x n:
 // the upper triangle column by column, the lower one left zero. Cloned for AVX2 and the baseline
