@@ -134,6 +134,11 @@ Node Node::create_group(const std::string& name) {
       Id(H5Gcreate2(id_, name.c_str(), H5P_DEFAULT, create.get(), H5P_DEFAULT), close_group);
   if (child.owned_.get() < 0) fail(name, "cannot create the group");
   child.id_ = child.owned_.get();
+  if (recorded_) {
+    auto& slot = recorded_->children[name];
+    slot = std::make_unique<Recorder::Object>();
+    child.recorded_ = slot.get();
+  }
   return child;
 }
 
@@ -214,6 +219,73 @@ std::vector<Node> Node::child_groups() const {
   return out;
 }
 
+// ---- the digest's items ------------------------------------------------------------------
+// What content_digest adds for each thing stored, in one place for the walk over a file and for
+// a save's record of what it wrote (Recorder). A sink takes bytes: the digest itself, or the
+// record's byte string.
+
+namespace {
+
+class Fnv1a {
+ public:
+  void add(const void* data, std::size_t size) {
+    const auto* b = static_cast<const unsigned char*>(data);
+    for (std::size_t k = 0; k < size; ++k) h_ = (h_ ^ b[k]) * 1099511628211ull;
+  }
+  std::string hex() const {
+    char buf[17];
+    std::snprintf(buf, sizeof buf, "%016llx", static_cast<unsigned long long>(h_));
+    return buf;
+  }
+
+ private:
+  std::uint64_t h_ = 14695981039346656037ull;
+};
+
+struct ByteSink {
+  std::string& bytes;
+  void add(const void* data, std::size_t size) {
+    bytes.append(static_cast<const char*>(data), size);
+  }
+};
+
+template <class Sink>
+void put(Sink& d, const std::string& s) {
+  d.add(s.c_str(), s.size() + 1);  // with its NUL: no run-on
+}
+template <class Sink>
+void put(Sink& d, std::uint64_t v) {
+  d.add(&v, sizeof v);
+}
+// A type's class and size.
+template <class Sink>
+void put_type(Sink& d, H5T_class_t cls, std::size_t size) {
+  put(d, static_cast<std::uint64_t>(cls));
+  put(d, static_cast<std::uint64_t>(size));
+}
+// An object's path (relative to the root, "." for it) and kind, before its attributes.
+template <class Sink>
+void put_object(Sink& d, const std::string& path, H5O_type_t type) {
+  put(d, path);
+  put(d, static_cast<std::uint64_t>(type));
+}
+// After an attribute's name: its element count and type, then its bytes (plain values).
+template <class Sink>
+void put_attribute_head(Sink& d, std::uint64_t n, H5T_class_t cls, std::size_t size) {
+  put(d, n);
+  put_type(d, cls, size);
+}
+// A dataset's shape and type, then its bytes (plain values).
+template <class Sink>
+void put_dataset_head(Sink& d, const std::vector<hsize_t>& dims, H5T_class_t cls,
+                      std::size_t size) {
+  put(d, static_cast<std::uint64_t>(dims.size()));
+  for (hsize_t n : dims) put(d, static_cast<std::uint64_t>(n));
+  put_type(d, cls, size);
+}
+
+}  // namespace
+
 // ---- writing ------------------------------------------------------------------------------
 
 namespace {
@@ -235,9 +307,30 @@ void write_raw(Node& node, const std::string& name, hid_t memtype, const void* d
   if (space.get() < 0 || set.get() < 0) node.fail(name, "cannot create the dataset");
   if (product(dims) > 0 && H5Dwrite(set.get(), memtype, H5S_ALL, H5S_ALL, H5P_DEFAULT, data) < 0)
     node.fail(name, "cannot write the dataset (disk full?)");
+  node.record_dataset(name, memtype, data, dims);
 }
 
 }  // namespace
+
+void Node::record_dataset(const std::string& name, hid_t type, const void* data,
+                          const std::vector<hsize_t>& dims) {
+  if (!recorded_) return;
+  auto& slot = recorded_->children[name];
+  slot = std::make_unique<Recorder::Object>();
+  slot->dataset = true;
+  ByteSink d{slot->body};
+  const std::size_t size = H5Tget_size(type);
+  put_dataset_head(d, dims, H5Tget_class(type), size);
+  if (product(dims) > 0) d.add(data, product(dims) * size);
+}
+
+void Node::record_attribute(const std::string& name, hid_t type, const void* data) {
+  if (!recorded_) return;
+  ByteSink d{recorded_->attributes[name]};
+  const std::size_t size = H5Tget_size(type);
+  put_attribute_head(d, 1, H5Tget_class(type), size);
+  d.add(data, size);
+}
 
 void Node::write_doubles(const std::string& name, const double* data, std::vector<hsize_t> dims) {
   const hsize_t n = product(dims), row = std::max<hsize_t>(1, product(dims, 1));
@@ -404,6 +497,7 @@ void write_attr(Node& node, const std::string& name, hid_t type, const void* dat
        close_attr);
   if (a.get() < 0 || H5Awrite(a.get(), type, data) < 0)
     node.fail("@" + name, "cannot write the attribute");
+  node.record_attribute(name, type, data);  // a scalar: one element
 }
 
 Id open_attr(const Node& node, const std::string& name, H5T_class_t cls) {
@@ -467,24 +561,6 @@ std::string Node::attr_string(const std::string& name) const {
 
 namespace {
 
-class Fnv1a {
- public:
-  void add(const void* data, std::size_t size) {
-    const auto* b = static_cast<const unsigned char*>(data);
-    for (std::size_t k = 0; k < size; ++k) h_ = (h_ ^ b[k]) * 1099511628211ull;
-  }
-  void add(const std::string& s) { add(s.c_str(), s.size() + 1); }  // with its NUL: no run-on
-  void add(std::uint64_t v) { add(&v, sizeof v); }
-  std::string hex() const {
-    char buf[17];
-    std::snprintf(buf, sizeof buf, "%016llx", static_cast<unsigned long long>(h_));
-    return buf;
-  }
-
- private:
-  std::uint64_t h_ = 14695981039346656037ull;
-};
-
 // The state of one walk over the file. HDF5 calls back from C: no exception may cross it, so
 // a failure is kept in `error` and the walk stopped.
 struct DigestWalk {
@@ -495,19 +571,16 @@ struct DigestWalk {
   std::vector<char> buffer;
 };
 
-// Adds the type's class and size; true when its bytes are plain values (not variable-length
-// data, whose bytes are pointers; a project never stores those).
-bool add_type(Fnv1a& d, hid_t type) {
-  const H5T_class_t cls = H5Tget_class(type);
-  d.add(static_cast<std::uint64_t>(cls));
-  d.add(static_cast<std::uint64_t>(H5Tget_size(type)));
-  return type >= 0 && cls != H5T_VLEN && H5Tis_variable_str(type) == 0;
+// True when a type's bytes are plain values (not variable-length data, whose bytes are
+// pointers; a project never stores those).
+bool plain(hid_t type) {
+  return type >= 0 && H5Tget_class(type) != H5T_VLEN && H5Tis_variable_str(type) == 0;
 }
 
 herr_t add_attribute(hid_t location, const char* name, const H5A_info_t*, void* data) {
   auto& w = *static_cast<DigestWalk*>(data);
   if (w.at_root && std::string(name) == kDigestAttribute) return 0;
-  w.digest.add(std::string(name));
+  put(w.digest, std::string(name));
   Id a(H5Aopen(location, name, H5P_DEFAULT), close_attr);
   Id type(a.get() < 0 ? -1 : H5Aget_type(a.get()), close_type);
   Id space(a.get() < 0 ? -1 : H5Aget_space(a.get()), close_space);
@@ -516,8 +589,9 @@ herr_t add_attribute(hid_t location, const char* name, const H5A_info_t*, void* 
     w.error = "attribute '" + std::string(name) + "' is not readable (damaged file?)";
     return -1;
   }
-  w.digest.add(static_cast<std::uint64_t>(n));
-  if (!add_type(w.digest, type.get())) return 0;
+  put_attribute_head(w.digest, static_cast<std::uint64_t>(n), H5Tget_class(type.get()),
+                     H5Tget_size(type.get()));
+  if (!plain(type.get())) return 0;
   const hsize_t bytes = static_cast<hsize_t>(n) * H5Tget_size(type.get());
   if (bytes > (hsize_t(1) << 24)) {
     w.error = "attribute '" + std::string(name) + "' claims " + std::to_string(bytes) +
@@ -540,9 +614,8 @@ void add_dataset(DigestWalk& w, hid_t set, const std::string& name) {
   if (type.get() < 0 || rank < 0) w.root.fail(name, "is not a readable dataset (damaged file?)");
   std::vector<hsize_t> dims(static_cast<std::size_t>(rank));
   H5Sget_simple_extent_dims(space.get(), dims.data(), nullptr);
-  w.digest.add(static_cast<std::uint64_t>(rank));
-  for (hsize_t d : dims) w.digest.add(static_cast<std::uint64_t>(d));
-  if (!add_type(w.digest, type.get())) return;
+  put_dataset_head(w.digest, dims, H5Tget_class(type.get()), H5Tget_size(type.get()));
+  if (!plain(type.get())) return;
   const hsize_t bytes = product(dims) * H5Tget_size(type.get());
   check_stored(w.root, name, set, bytes);
   w.buffer.assign(bytes, '\0');
@@ -555,8 +628,7 @@ herr_t add_object(hid_t parent, const char* name, const H5O_info_t* info, void* 
   auto& w = *static_cast<DigestWalk*>(data);
   const std::string path(name);
   try {
-    w.digest.add(path);
-    w.digest.add(static_cast<std::uint64_t>(info->type));
+    put_object(w.digest, path, info->type);
     Id object(H5Oopen(parent, name, H5P_DEFAULT), H5Oclose);
     if (object.get() < 0) w.root.fail(path, "cannot be opened (damaged file?)");
     w.at_root = path == ".";
@@ -586,6 +658,31 @@ std::string content_digest(const Node& root) {
     throw ProjectError(w.error.rfind(root.file(), 0) == 0 ? w.error : root.file() + ": " + w.error);
   }
   return w.digest.hex();
+}
+
+namespace {
+
+// The walk of content_digest over a record: the object, its attributes by name, a dataset's
+// body, then its children by name, depth first (H5Ovisit2's order by name; HDF5 orders names
+// as strcmp does, std::map as std::string, both by unsigned bytes).
+void add_recorded(Fnv1a& d, const Recorder::Object& o, const std::string& path) {
+  put_object(d, path, o.dataset ? H5O_TYPE_DATASET : H5O_TYPE_GROUP);
+  for (const auto& [name, bytes] : o.attributes) {
+    if (path == "." && name == kDigestAttribute) continue;
+    put(d, name);
+    d.add(bytes.data(), bytes.size());
+  }
+  if (o.dataset) d.add(o.body.data(), o.body.size());
+  for (const auto& [name, child] : o.children)
+    add_recorded(d, *child, path == "." ? name : path + "/" + name);
+}
+
+}  // namespace
+
+std::string recorded_digest(const Recorder& r) {
+  Fnv1a d;
+  add_recorded(d, r.root, ".");
+  return d.hex();
 }
 
 }  // namespace shellsph::h5

@@ -3,6 +3,8 @@
 // its path, typed array and attribute read/write, every failure a ProjectError naming the
 // file path and the dataset. HDF5's own error printing is switched off.
 #include <hdf5.h>
+#include <map>
+#include <memory>
 #include <string>
 #include <vector>
 
@@ -39,6 +41,20 @@ void silence_errors();
 // Sets a creation property list (file, group: links = true; dataset: false) so that links and
 // attributes stay in the object headers, which the file format checksums (h5_node.cpp).
 void keep_compact(hid_t create_list, bool links);
+
+// What a save writes, taken down as it is written (Node::record_into), so that the save's
+// digest is had without reading the file back: recorded_digest gives the value content_digest
+// computes from the file (the file's types of the data being the native ones written).
+class Recorder {
+ public:
+  struct Object {
+    bool dataset = false;
+    std::map<std::string, std::string> attributes;  // name -> the digest's bytes after the name
+    std::string body;                               // a dataset's shape, type and bytes
+    std::map<std::string, std::unique_ptr<Object>> children;
+  };
+  Object root;
+};
 
 // A group (or the file root) and its path inside the file, for messages.
 class Node {
@@ -90,10 +106,19 @@ class Node {
   hid_t id() const { return id_; }
   const std::string& file() const { return file_; }
 
+  // From now on this group (the root) and the groups, datasets and attributes made from it
+  // are recorded in `r` as they are written.
+  void record_into(Recorder& r) { recorded_ = &r.root; }
+  // The record of a dataset or attribute just written (h5_node.cpp's writers).
+  void record_dataset(const std::string& name, hid_t type, const void* data,
+                      const std::vector<hsize_t>& dims);
+  void record_attribute(const std::string& name, hid_t type, const void* data);
+
  private:
   hid_t id_;
   Id owned_;
   std::string file_, path_;
+  Recorder::Object* recorded_ = nullptr;
 };
 
 // "00042": the name of the k-th member of a numbered group.
@@ -108,5 +133,7 @@ constexpr const char* kDigestAttribute = "content_digest";
 // (a damaged one fails as in reading it: ProjectError naming it). Not a signature: it detects
 // damage, not a deliberate alteration that recomputes it.
 std::string content_digest(const Node& root);
+// The same digest of what a recorder took down (the root's kDigestAttribute left out).
+std::string recorded_digest(const Recorder& r);
 
 }  // namespace shellsph::h5
