@@ -38,6 +38,10 @@ if(CMAKE_SYSTEM_PROCESSOR MATCHES "x86_64|AMD64")
   target_link_libraries(shellsph_envelope_avx2 PRIVATE Eigen3::Eigen)
   target_compile_options(shellsph_envelope_avx2 PRIVATE -mavx2 -mfma -fvisibility=hidden
                                                         -fvisibility-inlines-hidden)
+  # Eigen's products take their packing buffers (up to 128 kB) from the stack by default; every
+  # 4 kB of stack touched the first time is a page fault (about 30 per run on the roof at 0.6 m,
+  # some 10 us each here), where the heap's are already in huge pages: from the heap above 16 kB.
+  target_compile_definitions(shellsph_envelope_avx2 PRIVATE EIGEN_STACK_ALLOCATION_LIMIT=16384)
   set_source_files_properties(${CMAKE_CURRENT_SOURCE_DIR}/solve/envelope.cpp PROPERTIES
     COMPILE_DEFINITIONS "SHELLSPH_ENVELOPE_MODULE_DIR=\"${PROJECT_BINARY_DIR}\"")
   add_dependencies(shellsph_core shellsph_envelope_avx2)

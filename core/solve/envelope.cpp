@@ -175,13 +175,14 @@ void EnvelopeCholesky::analyse(const UpperCsc& k) {
     last_[j] = m;
     entries_ += j - first[j] + 1;
   }
-  flops_ = 0;
+  flops_ = 0, ld_ = 1;
   for (int c = 0; c < n_; c += kBlock) {
-    const double b = std::min(kBlock, n_ - c);
-    const double m =
-        std::max(last_[c + static_cast<int>(b) - 1] + 1, c + static_cast<int>(b)) - (c + b);
-    flops_ += b * b * b / 3 + m * b * b + m * m * b;
+    const int b = std::min(kBlock, n_ - c), e = std::max(last_[c + b - 1], c + b - 1);
+    const double m = e - (c + b - 1);
+    flops_ += 1.0 * b * b * b / 3 + m * b * b + m * m * b;
+    ld_ = std::max(ld_, e - c + 1);  // the band of envelope_factor_blocks
   }
+  ld_ = std::min(ld_, std::max(n_, 1));
 }
 
 void EnvelopeCholesky::permuted_matrix(const UpperCsc& k, Eigen::MatrixXd& m) const {
@@ -197,7 +198,7 @@ namespace {
 
 // The factorisation's arithmetic: the AVX2 and FMA build of the module when the processor has
 // both and the module loads (once per process), else the core's own.
-using Factor = int (*)(double*, int, const int*, int);
+using Factor = int (*)(double*, int, int, const int*, int);
 Factor envelope_factor() {
   static const Factor f = [] {
 #if defined(__x86_64__) && defined(__GNUC__)
@@ -224,17 +225,39 @@ Factor envelope_factor() {
 
 bool EnvelopeCholesky::factorise(const UpperCsc& k, int& failed) {
   analyse(k);
-  permuted_matrix(k, l_);
-  const int bad = envelope_factor()(l_.data(), n_, last_.data(), kBlock);
+  l_.assign(band_size(), 0.0);
+  for (int j = 0; j < n_; ++j)
+    for (int p = k.colptr[j]; p < k.colptr[j + 1]; ++p) {
+      const int a = pos_[k.row[p]], b = pos_[j];
+      l_[std::max(a, b) + static_cast<std::size_t>(std::min(a, b)) * ld_] = k.value[p];
+    }
+  const int bad = envelope_factor()(l_.data(), n_, ld_, last_.data(), kBlock);
   failed = bad >= 0 ? order_[bad] : -1;
   return bad < 0;
 }
 
+// L y = P b, then L^T z = y, block by block of the factorisation's columns: the diagonal
+// block's triangle and the rows below it that have entries (all within the band).
 void EnvelopeCholesky::solve(const double* b, double* x) const {
   y_.resize(n_);
   for (int i = 0; i < n_; ++i) y_[pos_[i]] = b[i];
-  l_.triangularView<Eigen::Lower>().solveInPlace(y_);
-  l_.triangularView<Eigen::Lower>().transpose().solveInPlace(y_);
+  const Eigen::Map<const Eigen::MatrixXd, 0, Eigen::OuterStride<>> l(l_.data(), n_, n_,
+                                                                     Eigen::OuterStride<>(ld_));
+  auto below = [this](int c, int w) {  // rows with entries below the block of columns c ..
+    return std::max(last_[c + w - 1], c + w - 1) - (c + w - 1);
+  };
+  for (int c = 0; c < n_; c += kBlock) {
+    const int w = std::min(kBlock, n_ - c), m = below(c, w);
+    auto yc = y_.segment(c, w);
+    l.block(c, c, w, w).triangularView<Eigen::Lower>().solveInPlace(yc);
+    if (m > 0) y_.segment(c + w, m).noalias() -= l.block(c + w, c, m, w) * yc;
+  }
+  for (int c = (n_ - 1) / kBlock * kBlock; c >= 0; c -= kBlock) {
+    const int w = std::min(kBlock, n_ - c), m = below(c, w);
+    auto yc = y_.segment(c, w);
+    if (m > 0) yc.noalias() -= l.block(c + w, c, m, w).transpose() * y_.segment(c + w, m);
+    l.block(c, c, w, w).triangularView<Eigen::Lower>().transpose().solveInPlace(yc);
+  }
   for (int i = 0; i < n_; ++i) x[i] = y_[pos_[i]];
 }
 

@@ -5,8 +5,11 @@
 
 namespace shellsph::solve {
 
-int envelope_factor_blocks(double* a, int n, const int* last, int block) {
-  Eigen::Map<Eigen::MatrixXd> l(a, n, n);
+int envelope_factor_blocks(double* a, int n, int ld, const int* last, int block) {
+  // Blocks of A within the band read and write only their own entries: the lower triangles of
+  // the diagonal blocks (the unblocked L L^T, the triangular solve and the rank update read and
+  // write no upper part, whose places in a band are other columns'), the rectangles below them.
+  Eigen::Map<Eigen::MatrixXd, 0, Eigen::OuterStride<>> l(a, n, n, Eigen::OuterStride<>(ld));
   for (int c = 0; c < n; c += block) {
     const int b = std::min(block, n - c);
     const int m = std::max(last[c + b - 1] + 1, c + b) - (c + b);

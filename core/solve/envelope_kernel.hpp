@@ -7,16 +7,20 @@
 
 namespace shellsph::solve {
 
-constexpr int kEnvelopeModuleVersion = 1;
+constexpr int kEnvelopeModuleVersion = 2;
 
-// L L^T of the n x n column-major array a (the lower triangle; the upper is not read) in
-// column blocks of `block`: the rows past last[j] have no entry in columns <= j. Returns -1, or
-// the first column (0-based) whose pivot is not positive.
-int envelope_factor_blocks(double* a, int n, const int* last, int block);
+// L L^T of the lower triangle of an n x n matrix A in column blocks of `block`, the rows past
+// last[j] having no entry in columns <= j. A is held by columns with the leading dimension ld,
+// A(i, j) at a[i + j * ld]: with ld = n the whole array, with ld < n a band (column j's rows j ..
+// j + ld, every one at its own place), which holds the factorisation when every block's rows
+// stay within it: for each block of columns c .. c + block - 1 (e the larger of last[c + block
+// - 1] and c + block - 1), e - c < ld (EnvelopeCholesky::analyse). Returns -1, or the first
+// column (0-based) whose pivot is not positive.
+int envelope_factor_blocks(double* a, int n, int ld, const int* last, int block);
 
 struct EnvelopeModuleApi {
   int version;
-  int (*factor)(double* a, int n, const int* last, int block);
+  int (*factor)(double* a, int n, int ld, const int* last, int block);
 };
 
 }  // namespace shellsph::solve

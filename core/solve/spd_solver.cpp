@@ -562,7 +562,7 @@ SpdSolver::~SpdSolver() = default;
 
 FactorEstimate SpdSolver::analyse(const UpperCsc& k) {
   Impl& m = *impl_;
-  if (envelope(k.n)) {  // the envelope factor: its entries and flops, on an n x n array
+  if (envelope(k.n)) {  // the envelope factor: its entries and flops, on its band of columns
     m.envelope.analyse(k);
     estimate_.nnz = m.envelope.entries(), estimate_.flops = m.envelope.flops();
     estimate_.factor_bytes = m.envelope.bytes(), estimate_.work_bytes = 0;
@@ -823,8 +823,8 @@ void SpdSolver::solve(const std::vector<double>& b, std::vector<double>& x, bool
 
 double SpdSolver::peak_bytes() const {
   if (method_ == LinearSolver::Direct && impl_->use_envelope)
-    return impl_->envelope.bytes() *
-           (impl_->use_ldl ? 2.0 : 1.0);  // the envelope's array, and the L D L^T's
+    return impl_->envelope.bytes() +  // the envelope's band, and the L D L^T's n x n array
+           (impl_->use_ldl ? 8.0 * std::pow(double(impl_->envelope.order().size()), 2) : 0.0);
   if (method_ == LinearSolver::Direct)
     return impl_->started ? static_cast<double>(impl_->cm.memory_usage) : 0.0;
   const Impl& m = *impl_;

@@ -464,7 +464,7 @@ class SparseTest : public QObject {
       Eigen::MatrixXd a;
       e.permuted_matrix(k, a);
       Eigen::MatrixXd ref = a;
-      QCOMPARE(solve::envelope_factor_blocks(ref.data(), k.n, e.last().data(), 32), -1);
+      QCOMPARE(solve::envelope_factor_blocks(ref.data(), k.n, k.n, e.last().data(), 32), -1);
       std::vector<double> b(k.n), x(k.n);
       for (int i = 0; i < k.n; ++i) b[i] = std::sin(0.7 * i);
       e.solve(b.data(), x.data());
@@ -567,7 +567,7 @@ class SparseTest : public QObject {
   // Automatic switches to CG and still converges when CG fits (the limit at a third of the
   // factor's estimate: CG needs K's values in single precision and seven vectors, a few times
   // less on this model); when not even CG fits, Automatic is refused with CG's estimate.
-  // The envelope factorisation's estimate (its n x n array) is refused the same way.
+  // The envelope factorisation's estimate (its band of columns) is refused the same way.
   void memoryRefusal() {
     {
       qputenv("SHELLSPH_MEMORY_LIMIT", "200000");  // 0.2 MB
