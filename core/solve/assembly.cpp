@@ -2,8 +2,11 @@
 
 #include <algorithm>
 #include <cstdint>
+#include <cstring>
 #include <stdexcept>
 #include <string>
+
+#include "core/model/clones.hpp"
 
 namespace shellsph::solve {
 
@@ -122,10 +125,96 @@ void Assembler::set_elimination(const Elimination& e) {
 // block whose rows come after its column in the local order is read from its transpose.
 namespace {
 constexpr int kMaxParticleDofs = 6;  // 3 translations and at most 3 rotations
+
+// K's pattern by blocks and its values, as add_sorted reads them.
+struct BlockPattern {
+  const int *rf, *colptr, *block_offset, *block_row, *block_start;
+  double* value;
+};
+
+// add_plain for a support listed in increasing particle order without repeats (the neighbour
+// search's order: every stress point's), so that block (a, b), a <= b, is in kf's upper triangle
+// and the support's particles a <= b come in the order of b's block rows: a merge finds the
+// blocks. Each run of a block's column is added four values at a time (GCC's vector extension:
+// the same additions, one per entry). Cloned for AVX2.
+SHELLSPH_CLONES void add_sorted(const double* kf, std::ptrdiff_t ld, const int* sp, int m,
+                                const BlockPattern& k) {
+  typedef double Lanes4 __attribute__((vector_size(32)));
+  int ob = 0;
+  for (int kb = 0; kb < m; ++kb) {
+    const int b = sp[kb], nb = k.rf[b + 1] - k.rf[b];
+    const int* rows_b = k.block_row + k.block_offset[b];
+    const int* start_b = k.block_start + k.block_offset[b];
+    double* col[kMaxParticleDofs];
+    const double* kc[kMaxParticleDofs];
+    for (int cb = 0; cb < nb; ++cb)
+      col[cb] = k.value + k.colptr[k.rf[b] + cb], kc[cb] = kf + (ob + cb) * ld;
+    int p = 0, oa = 0, t = 0;
+    if (nb == 5) {  // 3 translations and 2 rotations: the common block, unrolled
+      auto add5 = [](double* to, const double* from) {
+        Lanes4 x, y;
+        std::memcpy(&x, from, sizeof x), std::memcpy(&y, to, sizeof y);
+        y += x;
+        std::memcpy(to, &y, sizeof y);
+        to[4] += from[4];
+      };
+      double *const c0 = col[0], *const c1 = col[1], *const c2 = col[2], *const c3 = col[3],
+                    *const c4 = col[4];
+      const double *const k0 = kc[0], *const k1 = kc[1], *const k2 = kc[2], *const k3 = kc[3],
+                          *const k4 = kc[4];
+      for (; t < kb; ++t) {
+        const int a = sp[t];
+        if (k.rf[a + 1] - k.rf[a] != 5) break;
+        while (rows_b[p] < a) ++p;
+        const int st = start_b[p];
+        add5(c0 + st, k0 + oa), add5(c1 + st, k1 + oa), add5(c2 + st, k2 + oa);
+        add5(c3 + st, k3 + oa), add5(c4 + st, k4 + oa);
+        oa += 5;
+      }
+    }
+    for (; t < kb; ++t) {  // the particles a < b: whole blocks
+      const int a = sp[t], na = k.rf[a + 1] - k.rf[a];
+      while (rows_b[p] < a) ++p;
+      const int st = start_b[p];
+      for (int cb = 0; cb < nb; ++cb) {
+        double* to = col[cb] + st;
+        const double* from = kc[cb] + oa;
+        int r = 0;
+        for (; r + 4 <= na; r += 4) {
+          Lanes4 x, y;
+          std::memcpy(&x, from + r, sizeof x), std::memcpy(&y, to + r, sizeof y);
+          y += x;
+          std::memcpy(to + r, &y, sizeof y);
+        }
+        for (; r < na; ++r) to[r] += from[r];
+      }
+      oa += na;
+    }
+    while (rows_b[p] < b) ++p;
+    const int st = start_b[p];  // b's own block: its upper triangle
+    for (int cb = 0; cb < nb; ++cb)
+      for (int r = 0; r <= cb; ++r) col[cb][st + r] += kc[cb][oa + r];
+    ob += nb;
+  }
+}
+
 }  // namespace
 
 void Assembler::add_plain(int s, const Eigen::MatrixXd& kf, std::vector<Block>& blk) {
   const std::vector<int>& rf = e_->reduced_first();
+  {
+    const int* sp = si_.data() + so_[s];
+    const int m = so_[s + 1] - so_[s];
+    bool sorted = true;
+    for (int t = 1; t < m && sorted; ++t) sorted = sp[t - 1] < sp[t];
+    for (int t = 0; t < m && sorted; ++t) sorted = rf[sp[t] + 1] - rf[sp[t]] <= kMaxParticleDofs;
+    if (sorted) {
+      const BlockPattern k{rf.data(),         k_.colptr.data(),    block_offset_.data(),
+                           block_row_.data(), block_start_.data(), k_.value.data()};
+      add_sorted(kf.data(), kf.rows(), sp, m, k);
+      return;
+    }
+  }
   int ob = 0;
   for (int kb = so_[s]; kb < so_[s + 1]; ++kb) {
     const int b = si_[kb], nb = rf[b + 1] - rf[b];
