@@ -335,6 +335,7 @@ const UpperCsc& Assembler::assemble(const LocalMatrix& local) {
       for (int q = colour_offset_[c]; q < colour_offset_[c + 1]; ++q) {
         const int s = colour_sp_[q];
         local(s, kf);
+        if (kf.size() == 0) continue;  // a zero matrix
         if (!has_slave_[s]) {
           add_plain(s, kf, blk);
           continue;

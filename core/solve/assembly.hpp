@@ -20,7 +20,8 @@ namespace shellsph::solve {
 // The local matrix of stress point s on the full dofs of its support particles, in the order
 // of `particles` (each particle's dofs consecutive, as in `first`). Symmetric: only its upper
 // triangle is read (the stiffness's own leaves the lower one zero); mirror_upper completes it
-// where the whole matrix is needed.
+// where the whole matrix is needed. Assembler::assemble takes a 0 x 0 matrix for a zero one
+// (nothing to add).
 using LocalMatrix = std::function<void(int s, Eigen::MatrixXd& k)>;
 
 // k's lower triangle from its upper one.

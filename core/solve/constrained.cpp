@@ -142,7 +142,7 @@ bool ConstrainedSolve::factorise(const LocalMatrix& local, LinearSolver method, 
   };
   const UpperCsc& K = asm_->assemble([&](int e, Eigen::MatrixXd& k) {
     if (e < stress_points_) return local(e, k);
-    return penalty(e, k);  // zero: the weights are not known yet
+    k.resize(0, 0);  // the rows' penalty elements: zero, their weights are not known yet
   });
   notes.clear();
   // The rows, which CG let go after an earlier factorisation, for any solver but CG.

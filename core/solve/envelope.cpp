@@ -124,24 +124,36 @@ std::vector<int> reverse_cuthill_mckee(const UpperCsc& k) {
   }
   const int ns = static_cast<int>(sv_first.size());
   sv_first.push_back(n);
-  // The supervariables' graph from each one's last column (the others' patterns are in it).
-  std::vector<std::pair<int, int>> edge;
-  for (int t = 0; t < ns; ++t) {
+  // The supervariables' graph from each one's last column (the others' patterns are in it):
+  // each coupling u < t once from t's column (rows are sorted: a supervariable's rows come
+  // together), both directions, every vertex's neighbours then sorted and made unique.
+  auto couplings = [&](int t, auto&& visit) {
     const int c = sv_first[t + 1] - 1;
-    int previous = t;  // rows are sorted: a supervariable's rows come together
+    int previous = t;
     for (int p = k.colptr[c]; p < k.colptr[c + 1]; ++p) {
       const int u = sv[k.row[p]];
-      if (u != t && u != previous) edge.push_back({u, t}), edge.push_back({t, u});
+      if (u != t && u != previous) visit(u);
       previous = u;
     }
+  };
+  std::vector<int> fill(ns + 1, 0);
+  for (int t = 0; t < ns; ++t) couplings(t, [&](int u) { ++fill[u + 1], ++fill[t + 1]; });
+  for (int t = 0; t < ns; ++t) fill[t + 1] += fill[t];
+  std::vector<int> adjacent(fill[ns]);
+  {
+    std::vector<int> at(fill.begin(), fill.end() - 1);
+    for (int t = 0; t < ns; ++t)
+      couplings(t, [&](int u) { adjacent[at[u]++] = t, adjacent[at[t]++] = u; });
   }
-  std::sort(edge.begin(), edge.end());
-  edge.erase(std::unique(edge.begin(), edge.end()), edge.end());
   Graph g;
   g.offset.assign(ns + 1, 0);
-  g.index.reserve(edge.size());
-  for (auto [a, b] : edge) ++g.offset[a + 1], g.index.push_back(b);
-  for (int t = 0; t < ns; ++t) g.offset[t + 1] += g.offset[t];
+  g.index.reserve(adjacent.size());
+  for (int t = 0; t < ns; ++t) {
+    const auto first = adjacent.begin() + fill[t], last = adjacent.begin() + fill[t + 1];
+    std::sort(first, last);
+    g.index.insert(g.index.end(), first, std::unique(first, last));
+    g.offset[t + 1] = static_cast<int>(g.index.size());
+  }
   std::vector<int> order;
   order.reserve(n);
   for (int t : rcm_of(g))
