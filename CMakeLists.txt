@@ -74,12 +74,24 @@ add_library(shellsph_hdf5 INTERFACE)
 find_library(SHELLSPH_HDF5_ARCHIVE NAMES libhdf5_serial.a libhdf5.a PATH_SUFFIXES hdf5/serial)
 find_library(SHELLSPH_SZIP_LIBRARY sz)
 find_package(ZLIB)
+# HDF5's filter libraries (szip over libaec, zlib) from their archives too where installed
+# (Debian's libaec-dev and zlib1g-dev have them): three shared libraries fewer to load, relocate
+# and fault in at every start (`shellsph help run`: 4.96 to 4.38 ms CPU, median of 41).
+find_library(SHELLSPH_SZIP_ARCHIVE libsz.a)
+find_library(SHELLSPH_AEC_ARCHIVE libaec.a)
+find_library(SHELLSPH_ZLIB_ARCHIVE libz.a)
 if(SHELLSPH_HDF5_STATIC AND SHELLSPH_HDF5_ARCHIVE AND SHELLSPH_SZIP_LIBRARY AND ZLIB_FOUND)
   target_include_directories(shellsph_hdf5 SYSTEM INTERFACE ${HDF5_C_INCLUDE_DIRS})
   target_compile_definitions(shellsph_hdf5 INTERFACE ${HDF5_C_DEFINITIONS})
-  target_link_libraries(shellsph_hdf5 INTERFACE ${SHELLSPH_HDF5_ARCHIVE}
-    ${SHELLSPH_SZIP_LIBRARY} ZLIB::ZLIB ${CMAKE_DL_LIBS} m Threads::Threads)
-  message(STATUS "HDF5: static archive ${SHELLSPH_HDF5_ARCHIVE}")
+  if(SHELLSPH_SZIP_ARCHIVE AND SHELLSPH_AEC_ARCHIVE AND SHELLSPH_ZLIB_ARCHIVE)
+    set(SHELLSPH_HDF5_FILTERS ${SHELLSPH_SZIP_ARCHIVE} ${SHELLSPH_AEC_ARCHIVE}
+                              ${SHELLSPH_ZLIB_ARCHIVE})
+  else()
+    set(SHELLSPH_HDF5_FILTERS ${SHELLSPH_SZIP_LIBRARY} ZLIB::ZLIB)
+  endif()
+  target_link_libraries(shellsph_hdf5 INTERFACE ${SHELLSPH_HDF5_ARCHIVE} ${SHELLSPH_HDF5_FILTERS}
+    ${CMAKE_DL_LIBS} m Threads::Threads)
+  message(STATUS "HDF5: static archive ${SHELLSPH_HDF5_ARCHIVE}, filters ${SHELLSPH_HDF5_FILTERS}")
 else()
   target_link_libraries(shellsph_hdf5 INTERFACE hdf5::hdf5)
   message(STATUS "HDF5: shared library (${HDF5_C_LIBRARIES})")

@@ -17,8 +17,10 @@ set_target_properties(shellsph PROPERTIES
   ENABLE_EXPORTS ON
   RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR})
 target_link_libraries(shellsph PRIVATE shellsph_warnings)
-# The modules call the core, never HDF5: the static HDF5 archive's functions are not exported.
-target_link_options(shellsph PRIVATE "LINKER:--exclude-libs,libhdf5.a:libhdf5_serial.a")
+# The modules call the core, never HDF5: the static HDF5 archive's functions are not exported,
+# nor those of its filter archives (the GUI's libraries load the shared zlib of their own).
+target_link_options(shellsph PRIVATE
+  "LINKER:--exclude-libs,libhdf5.a:libhdf5_serial.a:libsz.a:libaec.a:libz.a")
 if(SHELLSPH_GUI)
   # Qt, VTK and OSMesa (about 150 shared libraries, 0.5 s of CPU and 90 MB for every process
   # that links them, issue 15) are in the module libshellsph_ui.so, loaded by app/ui_loader.cpp
