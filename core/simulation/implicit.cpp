@@ -25,9 +25,14 @@ namespace shellsph {
 namespace {
 
 // k = C^T C for C of 8 rows and n columns given by its rows (c + r * n), k column-major n x n:
-// the upper triangle column by column, the lower one left zero. Cloned for AVX2 and the baseline
-// with the same operations in the same order (no FMA), so either gives the same bits.
-SHELLSPH_CLONES void product_columns(const double* c, int n, double* k) {
+// the upper triangle column by column, the lower one left zero. Three builds of one loop: with
+// AVX2 and FMA where the processor has both (each entry a chain of fused multiply-adds: 18.0 M
+// to 12.2 M instructions on the roof at 0.6 m), otherwise cloned for AVX2 and the baseline with
+// the same operations in the same order (no FMA), so that those two give the same bits. (The
+// FMA build agrees with them to round-off, as the envelope module does with the core: on one
+// machine a run is the same bits for any number of threads.)
+template <bool kFused>
+__attribute__((always_inline)) inline void product_loop(const double* c, int n, double* k) {
   const double *c0 = c, *c1 = c + n, *c2 = c + 2 * n, *c3 = c + 3 * n, *c4 = c + 4 * n,
                *c5 = c + 5 * n, *c6 = c + 6 * n, *c7 = c + 7 * n;
   for (int j = 0; j < n; ++j) {
@@ -35,13 +40,43 @@ SHELLSPH_CLONES void product_columns(const double* c, int n, double* k) {
                  a7 = c7[j];
     double* col = k + static_cast<std::ptrdiff_t>(j) * n;
     for (int i = 0; i <= j; ++i)
-      col[i] = ((c0[i] * a0 + c1[i] * a1) + (c2[i] * a2 + c3[i] * a3)) +
-               ((c4[i] * a4 + c5[i] * a5) + (c6[i] * a6 + c7[i] * a7));
+      col[i] = kFused ? __builtin_fma(
+                            c0[i], a0,
+                            __builtin_fma(
+                                c1[i], a1,
+                                __builtin_fma(
+                                    c2[i], a2,
+                                    __builtin_fma(
+                                        c3[i], a3,
+                                        __builtin_fma(
+                                            c4[i], a4,
+                                            __builtin_fma(c5[i], a5,
+                                                          __builtin_fma(c6[i], a6, c7[i] * a7)))))))
+                      : ((c0[i] * a0 + c1[i] * a1) + (c2[i] * a2 + c3[i] * a3)) +
+                            ((c4[i] * a4 + c5[i] * a5) + (c6[i] * a6 + c7[i] * a7));
   }
   for (int j = 0; j < n; ++j) {  // the lower triangle zero (LocalMatrix reads the upper one)
     double* col = k + static_cast<std::ptrdiff_t>(j) * n;
     for (int i = j + 1; i < n; ++i) col[i] = 0;
   }
+}
+
+SHELLSPH_CLONES void product_plain(const double* c, int n, double* k) {
+  product_loop<false>(c, n, k);
+}
+
+#if defined(__x86_64__) && defined(__GNUC__) && !defined(__clang__)
+__attribute__((target("avx2,fma"))) void product_fused(const double* c, int n, double* k) {
+  product_loop<true>(c, n, k);
+}
+#endif
+
+void product_columns(const double* c, int n, double* k) {
+#if defined(__x86_64__) && defined(__GNUC__) && !defined(__clang__)
+  static const bool fused = __builtin_cpu_supports("avx2") && __builtin_cpu_supports("fma");
+  if (fused) return product_fused(c, n, k);
+#endif
+  product_plain(c, n, k);
 }
 
 // k = B^T D B for the strain vector (E11, E22, 2E12, K11, K22, 2K12, G1, G2) and the isotropic
