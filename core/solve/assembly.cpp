@@ -26,20 +26,28 @@ void Assembler::set_elimination(const Elimination& e) {
   std::vector<int> set;
   for (int s = 0; s < ns; ++s) {
     set.clear();
+    bool ordered = true;  // the support alone, in increasing order: nothing to sort
     for (int k = so_[s]; k < so_[s + 1]; ++k) {
       const int j = si_[k];
+      bool own = false;  // j itself is in E_s (one of its dofs is a master)
       for (int d = first_[j]; d < first_[j + 1]; ++d) {
         if (e.master(d) >= 0) {
-          set.push_back(j);
+          own = true;
           continue;
         }
-        has_slave_[s] = 1;
+        has_slave_[s] = 1, ordered = false;
         for (int q = e.expansion_begin(d); q < e.expansion_end(d); ++q)
           set.push_back(red_particle_[e.expansion_dof(q)]);
       }
+      if (own) {
+        ordered = ordered && (set.empty() || set.back() < j);
+        set.push_back(j);
+      }
     }
-    std::sort(set.begin(), set.end());
-    set.erase(std::unique(set.begin(), set.end()), set.end());
+    if (!ordered) {
+      std::sort(set.begin(), set.end());
+      set.erase(std::unique(set.begin(), set.end()), set.end());
+    }
     ext_.insert(ext_.end(), set.begin(), set.end());
     ext_offset_.push_back(static_cast<int>(ext_.size()));
   }
@@ -298,13 +306,21 @@ std::size_t Assembler::pattern_bytes() const {
 void Assembler::fill_rows() {
   const std::vector<int>& rf = e_->reduced_first();
   const int np = static_cast<int>(block_offset_.size()) - 1;
-  k_.row.clear();
+  std::size_t count = 0;
+  for (int b = 0; b < np; ++b)
+    for (int cb = 0; cb < rf[b + 1] - rf[b]; ++cb)
+      for (int q = block_offset_[b]; q < block_offset_[b + 1]; ++q) {
+        const int a = block_row_[q];
+        count += a < b ? rf[a + 1] - rf[a] : cb + 1;
+      }
+  k_.row.resize(count);
+  int* row = k_.row.data();
   for (int b = 0; b < np; ++b)
     for (int cb = 0; cb < rf[b + 1] - rf[b]; ++cb)
       for (int q = block_offset_[b]; q < block_offset_[b + 1]; ++q) {
         const int a = block_row_[q];
         const int rows = a < b ? rf[a + 1] - rf[a] : cb + 1;
-        for (int ra = 0; ra < rows; ++ra) k_.row.push_back(rf[a] + ra);
+        for (int ra = 0; ra < rows; ++ra) *row++ = rf[a] + ra;
       }
 }
 
