@@ -44,6 +44,20 @@ if(SHELLSPH_SANITIZE)
   add_compile_options(-fdebug-prefix-map=${CMAKE_BINARY_DIR}=build)
 endif()
 
+# The C++ runtime linked into the executable and the envelope module from its archive and not
+# exported: a headless run then loads no libstdc++.so (its loading and relocation were about a
+# millisecond of every run's CPU: the Scordelis-Lo roof at 0.6 m, 19.7 against 18.7 ms, median
+# of 21). The GUI module's libraries (Qt, VTK) load the shared one for themselves; no stream,
+# locale or other state of the runtime crosses between the two (the core's interface passes
+# strings, vectors and functions, which are the same in both). Off under the sanitizers.
+if(SHELLSPH_SANITIZE)
+  set(_static_cxx_default OFF)
+else()
+  set(_static_cxx_default ON)
+endif()
+option(SHELLSPH_STATIC_CXX_RUNTIME "Link libstdc++ statically into the executable"
+       ${_static_cxx_default})
+
 # Fuzzing (issue 19, .ci/fuzz.sh): coverage instrumentation for every target; the fuzz
 # programs (tests/fuzz) link libFuzzer itself.
 if(SHELLSPH_FUZZ)

@@ -20,7 +20,10 @@ target_link_libraries(shellsph PRIVATE shellsph_warnings)
 # The modules call the core, never HDF5: the static HDF5 archive's functions are not exported,
 # nor those of its filter archives (the GUI's libraries load the shared zlib of their own).
 target_link_options(shellsph PRIVATE
-  "LINKER:--exclude-libs,libhdf5.a:libhdf5_serial.a:libsz.a:libaec.a:libz.a")
+  "LINKER:--exclude-libs,libhdf5.a:libhdf5_serial.a:libsz.a:libaec.a:libz.a:libstdc++.a")
+if(SHELLSPH_STATIC_CXX_RUNTIME)
+  target_link_options(shellsph PRIVATE -static-libstdc++)  # ../CMakeLists.txt
+endif()
 if(SHELLSPH_GUI)
   # Qt, VTK and OSMesa (about 150 shared libraries, 0.5 s of CPU and 90 MB for every process
   # that links them, issue 15) are in the module libshellsph_ui.so, loaded by app/ui_loader.cpp

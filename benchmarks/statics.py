@@ -266,15 +266,20 @@ def part_scaling(exe, lines):
     print(lines[-1], file=sys.stderr, flush=True)
 
 
-def coarsest(levels, run, tol):
+def coarsest(levels, run, tol, repeats=5):
     """The coarsest of `levels` (coarse to fine) whose error meets `tol`: run(level) returns
-    (error, cpu seconds, description). The finest tried is returned, marked, when none meets it."""
+    (error, cpu seconds, description). The finest tried is returned, marked, when none meets it.
+    Its CPU time is the median of `repeats` runs of that level (the first one included): a
+    single run of a few tens of milliseconds moves by several milliseconds with the machine."""
     for level in levels:
         err, cpu, what = run(level)
-        print(f"  {what}: error {err:.3%}, {cpu:.2f} s CPU", file=sys.stderr, flush=True)
+        print(f"  {what}: error {err:.3%}, {cpu:.3f} s CPU", file=sys.stderr, flush=True)
         if err <= tol:
-            return err, cpu, what, True
-    return err, cpu, what, False
+            break
+    cpus = sorted([cpu] + [run(level)[1] for _ in range(repeats - 1)])
+    print(f"  {what}: CPU of {repeats} runs {', '.join(f'{c:.3f}' for c in cpus)} s", file=sys.stderr,
+          flush=True)
+    return err, cpus[len(cpus) // 2], what, err <= tol
 
 
 def ratio_row(lines, name, tol, ours, theirs, la):
@@ -283,8 +288,8 @@ def ratio_row(lines, name, tol, ours, theirs, la):
     ratio = f"**{c1 / c2:.2f}**" if ok1 and ok2 else "not comparable: " + (
         "ShellSPH" if not ok1 else "CalculiX") + " did not meet the tolerance"
     mark = lambda e, ok: f"{e:.2%}" + ("" if ok else " (not met)")
-    lines.append(f"| {name} | {tol:.0%} | {w1} | {mark(e1, ok1)} | {c1:.2f} | {w2} | {mark(e2, ok2)} | "
-                 f"{c2:.2f} | {ratio} | {la:.1f} |")
+    lines.append(f"| {name} | {tol:.0%} | {w1} | {mark(e1, ok1)} | {c1:.3f} | {w2} | {mark(e2, ok2)} | "
+                 f"{c2:.3f} | {ratio} | {la:.1f} |")
     print(lines[-1], file=sys.stderr, flush=True)
 
 
@@ -345,7 +350,7 @@ def part_ratio(exe, lines):
                  "symmetry planes); ShellSPH quarter or octant models of the shipped cases, linear implicit. "
                  "For each program the coarsest of a refinement sequence whose error against the one "
                  "reference of the row meets the tolerance (a row says when none did). CPU = whole "
-                 "process of that run, one thread, the two programs run back to back.\n")
+                 "process of that model, median of 5 runs, one thread; the two programs run back to back.\n")
     lines.append("| case | tolerance | ShellSPH model | error | CPU [s] | CalculiX mesh | error | CPU [s] | ratio | load avg |")
     lines.append("|---|---|---|---|---|---|---|---|---|---|")
 

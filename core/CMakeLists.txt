@@ -42,6 +42,9 @@ if(CMAKE_SYSTEM_PROCESSOR MATCHES "x86_64|AMD64")
   # 4 kB of stack touched the first time is a page fault (about 30 per run on the roof at 0.6 m,
   # some 10 us each here), where the heap's are already in huge pages: from the heap above 16 kB.
   target_compile_definitions(shellsph_envelope_avx2 PRIVATE EIGEN_STACK_ALLOCATION_LIMIT=16384)
+  if(SHELLSPH_STATIC_CXX_RUNTIME)  # as the executable (../CMakeLists.txt): no libstdc++.so
+    target_link_options(shellsph_envelope_avx2 PRIVATE -static-libstdc++ "LINKER:--exclude-libs,ALL")
+  endif()
   set_source_files_properties(${CMAKE_CURRENT_SOURCE_DIR}/solve/envelope.cpp PROPERTIES
     COMPILE_DEFINITIONS "SHELLSPH_ENVELOPE_MODULE_DIR=\"${PROJECT_BINARY_DIR}\"")
   add_dependencies(shellsph_core shellsph_envelope_avx2)
