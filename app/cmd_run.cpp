@@ -6,6 +6,7 @@
 #include <algorithm>
 #include <chrono>
 #include <cstdio>
+#include <cstdlib>
 #include <cstring>
 #include <string>
 #include <unistd.h>
@@ -225,6 +226,17 @@ int run(const Options& o) {
   result.stats.peak_memory_mb = std::max(result.stats.peak_memory_mb, process_peak_memory_mb());
   if (o.json) std::printf("%s\n", run_report_json(result).c_str());
   std::fflush(stdout);
+#if !defined(__SANITIZE_ADDRESS__)
+  // A headless run ends here: the project is written and closed, the output flushed, so the
+  // process leaves without freeing the run's memory piece by piece and running the libraries'
+  // exit handlers (the kernel takes it all back at once; the roof at 0.6 m: about 0.3 ms of
+  // its 20). Not after a snapshot (the GUI module's libraries are loaded), nor under
+  // AddressSanitizer, whose leak check runs at exit.
+  if (o.snapshot.empty()) {
+    std::fflush(nullptr);
+    std::_Exit(code);
+  }
+#endif
   return code;
 }
 

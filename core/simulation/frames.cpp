@@ -1,4 +1,5 @@
 // Saved states: displacements, rotations, and stress resultants averaged to the particles.
+#include <algorithm>
 #include <cmath>
 
 #include "core/simulation/particle_average.hpp"
@@ -23,6 +24,18 @@ Frame Solver::snapshot() const {
   for (std::size_t a = 0; a < n_; ++a) {
     fr.displacement[a] = field_displacement(static_cast<int>(a));
     fr.rotation[a] = field_rotation(static_cast<int>(a));
+  }
+  // Linear kinematics at rest (the first frame of a linear run): every strain, so every
+  // resultant and stress, is zero (the linear measures vanish with u and theta; no load acts
+  // through an initial strain), and the kernel pass and the averaging are skipped.
+  const auto zero = [](const Vec3& v) { return v[0] == 0 && v[1] == 0 && v[2] == 0; };
+  if (linear_ && std::all_of(u_.begin(), u_.end(), zero) &&
+      std::all_of(theta_.begin(), theta_.end(), zero)) {
+    fr.membrane.assign(n_, {0, 0, 0}), fr.moment.assign(n_, {0, 0, 0});
+    fr.shear.assign(n_, {0, 0});
+    fr.von_mises_top.assign(n_, 0), fr.von_mises_mid.assign(n_, 0);
+    fr.von_mises_bottom.assign(n_, 0);
+    return fr;
   }
   // Resultants at the stress points, averaged to the particles in each particle's frame
   // (particle_average.hpp).
