@@ -39,7 +39,8 @@ void basis_derivatives_at_origin(int m, double R, VecOf<M>& px, VecOf<M>& py, Ve
   using Vec = VecOf<M>;
   px = Vec::Zero(m), py = Vec::Zero(m), pxx = Vec::Zero(m), pxy = Vec::Zero(m), pyy = Vec::Zero(m);
   if (m > 1) px[1] = 1.0 / R, py[2] = 1.0 / R;
-  if (m > 3) pxx[3] = 2.0 / (R * R), pxy[4] = 1.0 / (R * R), pyy[5] = 2.0 / (R * R);
+  if constexpr (M == Eigen::Dynamic || M > 3)  // a fixed basis of 3 terms has no quadratic ones
+    if (m > 3) pxx[3] = 2.0 / (R * R), pxy[4] = 1.0 / (R * R), pyy[5] = 2.0 / (R * R);
 }
 
 struct WeightDerivs {
