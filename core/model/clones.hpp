@@ -7,3 +7,15 @@
 #else
 #define SHELLSPH_CLONES
 #endif
+
+namespace shellsph {
+// Whether the processor has AVX2 and FMA (the builds of the envelope module and of the Gram
+// product that fuse multiply-adds).
+inline bool cpu_has_avx2_fma() {
+#if defined(__x86_64__) && defined(__GNUC__)
+  return __builtin_cpu_supports("avx2") && __builtin_cpu_supports("fma");
+#else
+  return false;
+#endif
+}
+}  // namespace shellsph

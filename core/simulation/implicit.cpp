@@ -73,7 +73,7 @@ __attribute__((target("avx2,fma"))) void product_fused(const double* c, int n, d
 
 void product_columns(const double* c, int n, double* k) {
 #if defined(__x86_64__) && defined(__GNUC__) && !defined(__clang__)
-  static const bool fused = __builtin_cpu_supports("avx2") && __builtin_cpu_supports("fma");
+  static const bool fused = cpu_has_avx2_fma();
   if (fused) return product_fused(c, n, k);
 #endif
   product_plain(c, n, k);

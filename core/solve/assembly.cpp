@@ -145,9 +145,17 @@ struct BlockPattern {
 // and the support's particles a <= b come in the order of b's block rows: a merge finds the
 // blocks. Each run of a block's column is added four values at a time (GCC's vector extension:
 // the same additions, one per entry). Cloned for AVX2.
+// to[0 .. 3] += from[0 .. 3], four lanes at once (GCC's vector extension).
+__attribute__((always_inline)) inline void add_lanes4(double* to, const double* from) {
+  typedef double Lanes4 __attribute__((vector_size(32)));
+  Lanes4 x, y;
+  std::memcpy(&x, from, sizeof x), std::memcpy(&y, to, sizeof y);
+  y += x;
+  std::memcpy(to, &y, sizeof y);
+}
+
 SHELLSPH_CLONES void add_sorted(const double* kf, std::ptrdiff_t ld, const int* sp, int m,
                                 const BlockPattern& k) {
-  typedef double Lanes4 __attribute__((vector_size(32)));
   int ob = 0;
   for (int kb = 0; kb < m; ++kb) {
     const int b = sp[kb], nb = k.rf[b + 1] - k.rf[b];
@@ -159,13 +167,7 @@ SHELLSPH_CLONES void add_sorted(const double* kf, std::ptrdiff_t ld, const int* 
       col[cb] = k.value + k.colptr[k.rf[b] + cb], kc[cb] = kf + (ob + cb) * ld;
     int p = 0, oa = 0, t = 0;
     if (nb == 5) {  // 3 translations and 2 rotations: the common block, unrolled
-      auto add5 = [](double* to, const double* from) {
-        Lanes4 x, y;
-        std::memcpy(&x, from, sizeof x), std::memcpy(&y, to, sizeof y);
-        y += x;
-        std::memcpy(to, &y, sizeof y);
-        to[4] += from[4];
-      };
+      auto add5 = [](double* to, const double* from) { add_lanes4(to, from), to[4] += from[4]; };
       double *const c0 = col[0], *const c1 = col[1], *const c2 = col[2], *const c3 = col[3],
                     *const c4 = col[4];
       const double *const k0 = kc[0], *const k1 = kc[1], *const k2 = kc[2], *const k3 = kc[3],
@@ -188,12 +190,7 @@ SHELLSPH_CLONES void add_sorted(const double* kf, std::ptrdiff_t ld, const int* 
         double* to = col[cb] + st;
         const double* from = kc[cb] + oa;
         int r = 0;
-        for (; r + 4 <= na; r += 4) {
-          Lanes4 x, y;
-          std::memcpy(&x, from + r, sizeof x), std::memcpy(&y, to + r, sizeof y);
-          y += x;
-          std::memcpy(to + r, &y, sizeof y);
-        }
+        for (; r + 4 <= na; r += 4) add_lanes4(to + r, from + r);
         for (; r < na; ++r) to[r] += from[r];
       }
       oa += na;

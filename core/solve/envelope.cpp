@@ -5,6 +5,7 @@
 #include <string>
 
 #include "core/io/module_loader.hpp"
+#include "core/model/clones.hpp"
 #include "core/solve/envelope_kernel.hpp"
 
 namespace shellsph::solve {
@@ -189,7 +190,7 @@ void EnvelopeCholesky::analyse(const UpperCsc& k) {
   }
   flops_ = 0, ld_ = 1;
   for (int c = 0; c < n_; c += kBlock) {
-    const int b = std::min(kBlock, n_ - c), e = std::max(last_[c + b - 1], c + b - 1);
+    const int b = std::min(kBlock, n_ - c), e = envelope_block_end(last_.data(), c, b);
     const double m = e - (c + b - 1);
     flops_ += 1.0 * b * b * b / 3 + m * b * b + m * m * b;
     ld_ = std::max(ld_, e - c + 1);  // the band of envelope_factor_blocks
@@ -214,7 +215,7 @@ using Factor = int (*)(double*, int, int, const int*, int);
 Factor envelope_factor() {
   static const Factor f = [] {
 #if defined(__x86_64__) && defined(__GNUC__)
-    if (__builtin_cpu_supports("avx2") && __builtin_cpu_supports("fma")) {
+    if (cpu_has_avx2_fma()) {
 #ifdef SHELLSPH_ENVELOPE_MODULE_DIR
       const char* build_dir = SHELLSPH_ENVELOPE_MODULE_DIR;
 #else
@@ -256,7 +257,7 @@ void EnvelopeCholesky::solve(const double* b, double* x) const {
   const Eigen::Map<const Eigen::MatrixXd, 0, Eigen::OuterStride<>> l(l_.data(), n_, n_,
                                                                      Eigen::OuterStride<>(ld_));
   auto below = [this](int c, int w) {  // rows with entries below the block of columns c ..
-    return std::max(last_[c + w - 1], c + w - 1) - (c + w - 1);
+    return envelope_block_end(last_.data(), c, w) - (c + w - 1);
   };
   for (int c = 0; c < n_; c += kBlock) {
     const int w = std::min(kBlock, n_ - c), m = below(c, w);

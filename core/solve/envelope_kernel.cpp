@@ -12,7 +12,7 @@ int envelope_factor_blocks(double* a, int n, int ld, const int* last, int block)
   Eigen::Map<Eigen::MatrixXd, 0, Eigen::OuterStride<>> l(a, n, n, Eigen::OuterStride<>(ld));
   for (int c = 0; c < n; c += block) {
     const int b = std::min(block, n - c);
-    const int m = std::max(last[c + b - 1] + 1, c + b) - (c + b);
+    const int m = envelope_block_end(last, c, b) - (c + b - 1);
     auto a11 = l.block(c, c, b, b);
     const Eigen::Index bad = Eigen::internal::llt_inplace<double, Eigen::Lower>::unblocked(a11);
     if (bad >= 0) return c + static_cast<int>(bad);

@@ -18,6 +18,12 @@ constexpr int kEnvelopeModuleVersion = 2;
 // column (0-based) whose pivot is not positive.
 int envelope_factor_blocks(double* a, int n, int ld, const int* last, int block);
 
+// The last row with an entry in the block of columns c .. c + b - 1: the larger of last[c + b
+// - 1] and the block's own last row (the factorisation, its band and its solves all read it).
+inline int envelope_block_end(const int* last, int c, int b) {
+  return last[c + b - 1] > c + b - 1 ? last[c + b - 1] : c + b - 1;
+}
+
 struct EnvelopeModuleApi {
   int version;
   int (*factor)(double* a, int n, int ld, const int* last, int block);
