@@ -195,11 +195,11 @@ def part_scaling(exe, lines):
     lines.append("Thin clamped plate (a = 1 m, d/a = 0.01, 1 MPa, all four edges clamped), whole model of "
                  "n x n particles, linear implicit (exact stiffness, supports by augmented Lagrangian, CHOLMOD). "
                  "CPU = whole process (set-up, assembly, factorisation, output), one thread.\n")
-    lines.append("| particles | equations | entries of L | factor | CPU [s] | of it: assembly, ordering, "
+    lines.append("| particles | equations | entries of L | factor | GFlop | CPU [s] | of it: assembly, ordering, "
                  "factorisation [s] | wall [s] | peak memory | per particle | of it: kernel tables, K, "
                  "CHOLMOD's peak [MB] | load avg |")
-    lines.append("|---|---|---|---|---|---|---|---|---|---|---|")
-    pts = []
+    lines.append("|---|---|---|---|---|---|---|---|---|---|---|---|")
+    pts, flop_pts = [], []
     def plate(n):
         return {"geometry.portion": "full", "geometry.thickness": 0.01, "analysis.static_method": "implicit",
                 "analysis.nonlinear": "false", "discretisation.count_u": n, "discretisation.count_v": n,
@@ -209,8 +209,9 @@ def part_scaling(exe, lines):
     for n in (32, 45, 71, 100, 141):
         la = load()
         js, out, cpu, wall, rss = shellsph(exe, os.path.join(CASES, "clamped_plate.json"), plate(n))
-        m = re.search(r"(\d+) equations.*?CHOLMOD.*?: ([0-9.e+]+) entries in L, ([0-9.]+ [MG]B)", out)
-        eq, nnz, fac = (m.group(1), float(m.group(2)), m.group(3)) if m else ("?", 0, "?")
+        m = re.search(r"(\d+) equations.*?CHOLMOD.*?: ([0-9.e+]+) entries in L, ([0-9.]+ [MG]B), ([0-9.e+]+) GFlop",
+                      out)
+        eq, nnz, fac, gflop = (m.group(1), float(m.group(2)), m.group(3), float(m.group(4))) if m else ("?", 0, "?", 0)
         ph = re.search(r"CPU: assembly ([0-9.e+-]+) s, ordering and symbolic analysis ([0-9.e+-]+) s, "
                        r"factorisation ([0-9.e+-]+) s", out)
         phases = ", ".join(f"{float(x):.2f}" for x in ph.groups()) if ph else "?"
@@ -219,11 +220,16 @@ def part_scaling(exe, lines):
         tables = ", ".join(f"{float(x.group(1)):.0f}" if x else "?" for x in mem)
         np_ = js["particles"]
         pts.append((np_, cpu))
-        lines.append(f"| {np_} | {eq} | {nnz:.3g} | {fac} | {cpu:.2f} | {phases} | {wall:.2f} | {rss / 1e6:.0f} MB | "
+        if gflop > 0:
+            flop_pts.append((np_, gflop))
+        lines.append(f"| {np_} | {eq} | {nnz:.3g} | {fac} | {gflop:.3g} | {cpu:.2f} | {phases} | {wall:.2f} | {rss / 1e6:.0f} MB | "
                      f"{rss / np_ / 1e3:.0f} kB | {tables} | {la:.1f} |")
         print(lines[-1], file=sys.stderr, flush=True)
     lines.append(f"\nLog-log slope of CPU time against particles ({pts[0][0]} to {pts[-1][0]}): "
-                 f"**{loglog_slope(pts):.2f}**.\n")
+                 f"**{loglog_slope(pts):.2f}**; of the factorisation's flops (the symbolic analysis's count): "
+                 + (f"{loglog_slope(flop_pts):.2f}" if len(flop_pts) > 1 else "?")
+                 + " (docs/method.md, \"Factorisation\": K couples each particle with some 150 others, and "
+                 "nested dissection is not yet in its n^1.5 range at these sizes).\n")
     # The same sweep with the iterative solver (CG with the two-level preconditioner), one thread.
     lines.append("The same models with `analysis.linear_solver = iterative` (conjugate gradients, IC(0) and a "
                  "coarse level), one thread:\n")

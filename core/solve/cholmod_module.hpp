@@ -10,7 +10,7 @@
 
 namespace shellsph::solve {
 
-constexpr int kCholmodModuleVersion = 1;
+constexpr int kCholmodModuleVersion = 2;
 
 // The CHOLMOD functions the solver calls (the 32-bit integer interface).
 struct CholmodApi {
@@ -22,7 +22,17 @@ struct CholmodApi {
   decltype(&cholmod_solve) solve;
   decltype(&cholmod_free_factor) free_factor;
   decltype(&cholmod_free_dense) free_dense;
+  // CHOLMOD's memory (cholmod_module.cpp): blocks of at least mapped_block bytes in mappings of
+  // their own, 2 MB aligned and marked for huge pages; smaller ones from malloc. Here for tests.
+  std::size_t mapped_block;
+  void* (*block_malloc)(std::size_t);
+  void* (*block_calloc)(std::size_t, std::size_t);
+  void* (*block_realloc)(void*, std::size_t);
+  void (*block_free)(void*);
 };
+
+// The module, loaded on first use (spd_solver.cpp); throws with the reason when it cannot be.
+const CholmodApi& cholmod_module();
 
 }  // namespace shellsph::solve
 

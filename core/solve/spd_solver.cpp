@@ -52,11 +52,9 @@ int default_envelope_size() {
   return 2000;
 }
 
-namespace {
-
 // The CHOLMOD module (cholmod_module.hpp), loaded once per process on first use and never
 // unloaded; the error says why when it cannot be.
-const CholmodApi& cholmod() {
+const CholmodApi& cholmod_module() {
   static std::once_flag once;
   static const CholmodApi* api = nullptr;
   static std::string why;
@@ -76,6 +74,8 @@ const CholmodApi& cholmod() {
                              "): use analysis.linear_solver = iterative");
   return *api;
 }
+
+namespace {
 
 // While it lives, the BLAS runs on one thread unless `threaded` (an OpenMP OpenBLAS takes its
 // team size from omp_get_max_threads at every call; other BLAS builds ignore this).
@@ -433,7 +433,7 @@ struct SpdSolver::Impl {
     cholmod_dense* X = nullptr;
     {
       const BlasTeam team(false);  // one thread: the same bits for any team
-      X = cholmod().solve(CHOLMOD_A, Lc, &B, &cm);
+      X = cholmod_module().solve(CHOLMOD_A, Lc, &B, &cm);
     }
     if (!X)
       throw std::runtime_error("CHOLMOD coarse solve failed (status " + std::to_string(cm.status) +
@@ -447,7 +447,7 @@ struct SpdSolver::Impl {
         v += c.value[q] * in[q - c.row_offset[d]];
       zv[d] += v;
     }
-    cholmod().free_dense(&X, &cm);
+    cholmod_module().free_dense(&X, &cm);
   }
   // z = M^-1 r with M^-1 = S U^-1 U^-T S + P (P^T K P)^-1 P^T: the triangular solves (z
   // holds y in between), then the coarse correction.
@@ -477,7 +477,7 @@ struct SpdSolver::Impl {
   }
   void start() {
     if (started) return;
-    const CholmodApi& c = cholmod();
+    const CholmodApi& c = cholmod_module();
     c.start(&cm);
     cm.nmethods = 1;
     cm.method[0].ordering = CHOLMOD_METIS;  // nested dissection
@@ -506,7 +506,7 @@ struct SpdSolver::Impl {
   }
   ~Impl() {
     if (!started) return;
-    const CholmodApi& c = cholmod();
+    const CholmodApi& c = cholmod_module();
     if (L) c.free_factor(&L, &cm);
     if (Lc) c.free_factor(&Lc, &cm);
     if (Ld) c.free_factor(&Ld, &cm_ldl);
@@ -518,16 +518,16 @@ struct SpdSolver::Impl {
     cholmod_sparse a = header(k);
     const PatternFingerprint fp = pattern_fingerprint(k);
     if (!Ld || !(ld_pattern == fp)) {
-      if (Ld) cholmod().free_factor(&Ld, &cm_ldl);
+      if (Ld) cholmod_module().free_factor(&Ld, &cm_ldl);
       cholmod_sparse p = a;
       p.xtype = CHOLMOD_PATTERN, p.x = nullptr;
-      Ld = cholmod().analyze(&p, &cm_ldl);
+      Ld = cholmod_module().analyze(&p, &cm_ldl);
       if (!Ld)
         throw std::runtime_error("CHOLMOD symbolic analysis (LDL) failed (status " +
                                  std::to_string(cm_ldl.status) + ")");
       ld_pattern = fp;
     }
-    cholmod().factorize(&a, Ld, &cm_ldl);
+    cholmod_module().factorize(&a, Ld, &cm_ldl);
     if (cm_ldl.status != CHOLMOD_OK || Ld->minor < Ld->n || Ld->is_ll) return -1;
     const int* lp = static_cast<const int*>(Ld->p);
     const double* lx = static_cast<const double*>(Ld->x);
@@ -571,10 +571,10 @@ FactorEstimate SpdSolver::analyse(const UpperCsc& k) {
   const PatternFingerprint fp = pattern_fingerprint(k);
   if (m.L && m.pattern == fp) return estimate_;
   m.start();
-  if (m.L) cholmod().free_factor(&m.L, &m.cm);
+  if (m.L) cholmod_module().free_factor(&m.L, &m.cm);
   cholmod_sparse a = m.header(k);
   a.xtype = CHOLMOD_PATTERN, a.x = nullptr;
-  m.L = cholmod().analyze(&a, &m.cm);
+  m.L = cholmod_module().analyze(&a, &m.cm);
   if (!m.L)
     throw std::runtime_error("CHOLMOD symbolic analysis failed (status " +
                              std::to_string(m.cm.status) + ")");
@@ -605,7 +605,7 @@ bool SpdSolver::factorise(const UpperCsc& k, LinearSolver method) {
     threaded_ = estimate_.flops >= threaded_flops;
     const BlasTeam team(threaded_);
     cholmod_sparse a = m.header(k);
-    cholmod().factorize(&a, m.L, &m.cm);
+    cholmod_module().factorize(&a, m.L, &m.cm);
     if (m.cm.status == CHOLMOD_NOT_POSDEF || m.L->minor < m.L->n) {
       failed_column_ = static_cast<int>(m.L->minor);
       if (!allow_indefinite) return false;
@@ -705,7 +705,7 @@ int SpdSolver::coarse_size() const {
 // The coarse level's factor, when there is a coarse space and its factor fits in the budget.
 void SpdSolver::factorise_coarse(const UpperCsc& k) {
   Impl& m = *impl_;
-  if (m.Lc) cholmod().free_factor(&m.Lc, &m.cm);
+  if (m.Lc) cholmod_module().free_factor(&m.Lc, &m.cm);
   m.coarse_bytes = 0, coarse_note_.clear();
   if (m.coarse.empty() || static_cast<int>(m.coarse.aggregate.size()) != k.n) return;
   try {
@@ -719,20 +719,20 @@ void SpdSolver::factorise_coarse(const UpperCsc& k) {
   cholmod_sparse h = m.header(a);
   cholmod_sparse pattern = h;
   pattern.xtype = CHOLMOD_PATTERN, pattern.x = nullptr;
-  cholmod_factor* L = cholmod().analyze(&pattern, &m.cm);
+  cholmod_factor* L = cholmod_module().analyze(&pattern, &m.cm);
   if (!L) throw std::runtime_error("CHOLMOD symbolic analysis (coarse level) failed");
   const double bytes = static_cast<double>(L->xsize) * sizeof(double) +
                        static_cast<double>(L->ssize + 4 * L->nsuper + 4 * L->n) * sizeof(int) +
                        static_cast<double>(m.coarse.value.size()) * sizeof(double);
   if (bytes > coarse_budget) {
-    cholmod().free_factor(&L, &m.cm);
+    cholmod_module().free_factor(&L, &m.cm);
     coarse_note_ = "coarse level left out (its factor needs " + format_number(bytes / 1e6) +
                    " MB, " + format_number(coarse_budget / 1e6) + " MB left)";
     return;
   }
-  cholmod().factorize(&h, L, &m.cm);
+  cholmod_module().factorize(&h, L, &m.cm);
   if (m.cm.status != CHOLMOD_OK || L->minor < L->n) {
-    cholmod().free_factor(&L, &m.cm);
+    cholmod_module().free_factor(&L, &m.cm);
     coarse_note_ = "coarse level left out (its matrix is not positive definite)";
     return;
   }
@@ -763,13 +763,13 @@ void SpdSolver::solve(const std::vector<double>& b, std::vector<double>& x, bool
     B.x = const_cast<double*>(b.data());
     B.xtype = CHOLMOD_REAL, B.dtype = CHOLMOD_DOUBLE;
     const BlasTeam team(threaded_ && !m.use_ldl);
-    cholmod_dense* X = m.use_ldl ? cholmod().solve(CHOLMOD_A, m.Ld, &B, &m.cm_ldl)
-                                 : cholmod().solve(CHOLMOD_A, m.L, &B, &m.cm);
+    cholmod_dense* X = m.use_ldl ? cholmod_module().solve(CHOLMOD_A, m.Ld, &B, &m.cm_ldl)
+                                 : cholmod_module().solve(CHOLMOD_A, m.L, &B, &m.cm);
     if (!X)
       throw std::runtime_error("CHOLMOD solve failed (status " + std::to_string(m.cm.status) + ")");
     const double* xv = static_cast<const double*>(X->x);
     std::copy(xv, xv + n, x.begin());
-    cholmod().free_dense(&X, &m.cm);
+    cholmod_module().free_dense(&X, &m.cm);
     return;
   }
   // Preconditioned conjugate gradients, residual recomputed from x every 50 iterations (the

@@ -8,6 +8,7 @@
 #include <algorithm>
 #include <array>
 #include <cmath>
+#include <cstdint>
 #include <cstdlib>
 #include <functional>
 #include <omp.h>
@@ -15,6 +16,7 @@
 #include "core/io/case_json.hpp"
 #include "core/simulation/simulation.hpp"
 #include "core/simulation/solver.hpp"
+#include "core/solve/cholmod_module.hpp"
 #include "core/solve/coarse_space.hpp"
 #include "core/solve/constrained.hpp"
 #include "core/solve/envelope.hpp"
@@ -612,6 +614,44 @@ class SparseTest : public QObject {
   // far below what dropping any part gives (without the geometric part: order 1e-2).
   // Also on 2:1 cells, where the supports are elliptic (core/mls/support.hpp): the tangent uses
   // the tables' shape functions whatever their support.
+  // CHOLMOD's memory (cholmod_module.cpp): a block of at least mapped_block bytes starts on a
+  // 2 MB boundary (a huge page can hold it from its first byte) and, from calloc, is zero; a
+  // realloc keeps the contents whichever side of the limit the old and new sizes are on, and
+  // free takes both kinds. (Whether the system grants huge pages is its policy: not checked.)
+  void cholmodBlocksAlignedZeroedAndMoved() {
+    const solve::CholmodApi& c = solve::cholmod_module();
+    const std::size_t big = c.mapped_block + 12345, small = 1000;
+    constexpr std::uintptr_t k2MB = std::uintptr_t(2) << 20;
+    auto* z = static_cast<unsigned char*>(c.block_calloc(big / 8 + 1, 8));
+    QVERIFY(z);
+    QCOMPARE(reinterpret_cast<std::uintptr_t>(z) % k2MB, std::uintptr_t(0));
+    QVERIFY(std::all_of(z, z + big, [](unsigned char b) { return b == 0; }));
+    auto fill = [](unsigned char* p, std::size_t n) {
+      for (std::size_t i = 0; i < n; ++i) p[i] = static_cast<unsigned char>(i * 7 + 3);
+    };
+    auto same = [](const unsigned char* p, std::size_t n) {
+      for (std::size_t i = 0; i < n; ++i)
+        if (p[i] != static_cast<unsigned char>(i * 7 + 3)) return false;
+      return true;
+    };
+    fill(z, big);
+    auto* grown = static_cast<unsigned char*>(c.block_realloc(z, 2 * big));  // mapped to mapped
+    QVERIFY(grown && same(grown, big));
+    auto* shrunk = static_cast<unsigned char*>(c.block_realloc(grown, small));  // to the heap
+    QVERIFY(shrunk && same(shrunk, small));
+    auto* back = static_cast<unsigned char*>(c.block_realloc(shrunk, big));  // heap to mapped
+    QVERIFY(back && same(back, small));
+    QCOMPARE(reinterpret_cast<std::uintptr_t>(back) % k2MB, std::uintptr_t(0));
+    c.block_free(back);
+    auto* heap = static_cast<unsigned char*>(c.block_malloc(small));
+    QVERIFY(heap);
+    fill(heap, small);
+    QVERIFY(same(heap, small));
+    c.block_free(heap);
+    c.block_free(nullptr);
+    QVERIFY(!c.block_calloc(SIZE_MAX / 2, 4));  // the count times the size overflows
+  }
+
   void nonlinearTangentMatchesDifferences_data() {
     QTest::addColumn<int>("count_v");
     QTest::newRow("square cells, 5 x 5") << 5;
