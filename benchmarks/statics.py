@@ -71,6 +71,19 @@ def run_child(cmd, cwd=None, threads=1, wait=None, extra_env=None):
     return out, ru.ru_utime + ru.ru_stime, wall, ru.ru_maxrss * 1024.0
 
 
+def shellsph_median(exe, case, sets, repeats=3, threads=1, key=2):
+    """The run of median time among `repeats` runs of the same model (key 2: CPU, 3: wall): a single
+    run varies by a third with what else the machine is doing, enough to move a slope."""
+    global LAST_SYSTEM_CPU
+    runs = []
+    for _ in range(repeats):
+        r = shellsph(exe, case, sets, threads)
+        runs.append((r, LAST_SYSTEM_CPU))
+    runs.sort(key=lambda rs: rs[0][key])
+    chosen, LAST_SYSTEM_CPU = runs[len(runs) // 2]  # the kernel's share of the run chosen
+    return chosen
+
+
 def shellsph(exe, case, sets, threads=1):
     cmd = [exe, "run", case, "--json"]
     for k, v in sets.items():
@@ -190,25 +203,29 @@ def loglog_slope(pts):
     return sum((x - mx) * (y - my) for x, y in zip(xs, ys)) / sum((x - mx) ** 2 for x in xs)
 
 
+def plate(n):
+    """The clamped plate of the scaling sweep: a full model of n x n particles, d/a = 0.01, linear implicit."""
+    return {"geometry.portion": "full", "geometry.thickness": 0.01, "analysis.static_method": "implicit",
+            "analysis.nonlinear": "false", "discretisation.count_u": n, "discretisation.count_v": n,
+            "references": "[]", "outputs.lines": "[]",
+            "supports": '[{"edge":"x_min","type":"clamped"},{"edge":"x_max","type":"clamped"},'
+                        '{"edge":"y_min","type":"clamped"},{"edge":"y_max","type":"clamped"}]'}
+
+
 def part_scaling(exe, lines):
     lines.append("### Linear statics at scale\n")
     lines.append("Thin clamped plate (a = 1 m, d/a = 0.01, 1 MPa, all four edges clamped), whole model of "
                  "n x n particles, linear implicit (exact stiffness, supports by augmented Lagrangian, CHOLMOD). "
-                 "CPU = whole process (set-up, assembly, factorisation, output), one thread.\n")
+                 "CPU = whole process (set-up, assembly, factorisation, output), one thread; each row the run of median "
+                 "CPU of 3.\n")
     lines.append("| particles | equations | entries of L | factor | GFlop | CPU [s] | of it: assembly, ordering, "
                  "factorisation [s] | wall [s] | peak memory | per particle | of it: kernel tables, K, "
                  "CHOLMOD's peak [MB] | load avg |")
     lines.append("|---|---|---|---|---|---|---|---|---|---|---|---|")
     pts, flop_pts = [], []
-    def plate(n):
-        return {"geometry.portion": "full", "geometry.thickness": 0.01, "analysis.static_method": "implicit",
-                "analysis.nonlinear": "false", "discretisation.count_u": n, "discretisation.count_v": n,
-                "references": "[]", "outputs.lines": "[]",
-                "supports": '[{"edge":"x_min","type":"clamped"},{"edge":"x_max","type":"clamped"},'
-                            '{"edge":"y_min","type":"clamped"},{"edge":"y_max","type":"clamped"}]'}
     for n in (32, 45, 71, 100, 141):
         la = load()
-        js, out, cpu, wall, rss = shellsph(exe, os.path.join(CASES, "clamped_plate.json"), plate(n))
+        js, out, cpu, wall, rss = shellsph_median(exe, os.path.join(CASES, "clamped_plate.json"), plate(n))
         m = re.search(r"(\d+) equations.*?CHOLMOD.*?: ([0-9.e+]+) entries in L, ([0-9.]+ [MG]B), ([0-9.e+]+) GFlop",
                       out)
         eq, nnz, fac, gflop = (m.group(1), float(m.group(2)), m.group(3), float(m.group(4))) if m else ("?", 0, "?", 0)
@@ -232,14 +249,14 @@ def part_scaling(exe, lines):
                  "nested dissection is not yet in its n^1.5 range at these sizes).\n")
     # The same sweep with the iterative solver (CG with the two-level preconditioner), one thread.
     lines.append("The same models with `analysis.linear_solver = iterative` (conjugate gradients, IC(0) and a "
-                 "coarse level), one thread:\n")
+                 "coarse level), one thread, median of 3:\n")
     lines.append("| particles | CPU [s] | wall [s] | peak memory | per particle | CG iterations | load avg |")
     lines.append("|---|---|---|---|---|---|---|")
     its_pts = []
     for n in (32, 45, 71, 100, 141):
         la = load()
-        js, out, cpu, wall, rss = shellsph(exe, os.path.join(CASES, "clamped_plate.json"),
-                                           dict(plate(n), **{"analysis.linear_solver": "iterative"}))
+        js, out, cpu, wall, rss = shellsph_median(exe, os.path.join(CASES, "clamped_plate.json"),
+                                                  dict(plate(n), **{"analysis.linear_solver": "iterative"}))
         its = re.search(r"; CG (\d+) iterations in all", out)
         np_ = js["particles"]
         its_pts.append((np_, cpu))
@@ -251,8 +268,10 @@ def part_scaling(exe, lines):
     # The wall-time goal with the machine's two cores (the default team; the factorisation's BLAS
     # then runs on both, core/solve/spd_solver.hpp threaded_flops).
     la = load()
-    js, out, cpu, wall, rss = shellsph(exe, os.path.join(CASES, "clamped_plate.json"), plate(100), threads=2)
-    lines.append(f"The {js['particles']}-particle model with two threads: **{wall:.2f} s wall** including set-up "
+    js, out, cpu, wall, rss = shellsph_median(exe, os.path.join(CASES, "clamped_plate.json"), plate(100), threads=2,
+                                              key=3)
+    lines.append(f"The {js['particles']}-particle model with two threads (the run of median wall time of 3): "
+                 f"**{wall:.2f} s wall** including set-up "
                  f"and output, {cpu:.2f} s CPU (of it {LAST_SYSTEM_CPU:.2f} s in the kernel: page faults and the "
                  f"first touch of memory), {rss / 1e6:.0f} MB peak ({rss / js['particles'] / 1e3:.0f} kB per "
                  f"particle), load average {la:.1f} before the run.\n")
@@ -260,8 +279,9 @@ def part_scaling(exe, lines):
     # The same model with the iterative solver (analysis.linear_solver = iterative: CG with the
     # two-level preconditioner, for models whose factor does not fit): the memory side of the goal.
     la = load()
-    js, out, cpu, wall, rss = shellsph(exe, os.path.join(CASES, "clamped_plate.json"),
-                                       dict(plate(100), **{"analysis.linear_solver": "iterative"}), threads=2)
+    js, out, cpu, wall, rss = shellsph_median(exe, os.path.join(CASES, "clamped_plate.json"),
+                                              dict(plate(100), **{"analysis.linear_solver": "iterative"}), threads=2,
+                                              key=3)
     its = re.search(r"constraint rows: (\d+) solves.*?; CG (\d+) iterations in all", out)
     w_cg = js["probes"]["centre"]["u"][2]
     lines.append(f"The same model with `analysis.linear_solver = iterative` (conjugate gradients, IC(0) and a coarse level), two "
@@ -313,6 +333,41 @@ def part_startup(exe, lines):
                  f"module to print its libraries' versions (as `gui`, `render` and `run --snapshot` do): "
                  f"{vcpu:.2f} s, {vrss / 1e6:.0f} MB.\n")
     print(lines[-1], file=sys.stderr, flush=True)
+
+
+def part_solvers(exe, lines):
+    """The two linear solvers on three shells at two sizes: when conjugate gradients pays."""
+    lines.append("### Direct or iterative, by shell\n")
+    lines.append("The linear solvers on the same models (the default `automatic` takes the direct one while its factor "
+                 "fits): the thin clamped plate of the sweep, the pinched cylinder (R/t = 100) and the pinched "
+                 "hemisphere (R/t = 250) at two spacings each; whole-process CPU and peak memory of the run of median "
+                 "CPU of 3, one thread; CG iterations over the augmented Lagrangian's solves; the probe's deflection by CG against "
+                 "the direct one.\n")
+    lines.append("| model | particles | GFlop of the factor | direct CPU [s] | direct memory | CG CPU [s] | CG memory | "
+                 "CG iterations (solves) | CG / direct CPU | deflection difference | load avg |")
+    lines.append("|---|---|---|---|---|---|---|---|---|---|---|")
+    models = [("clamped plate", "clamped_plate.json", plate(71), "centre"),
+              ("clamped plate", "clamped_plate.json", plate(141), "centre"),
+              ("pinched cylinder", "pinched_cylinder.json", {"discretisation.spacing": 5}, "load"),
+              ("pinched cylinder", "pinched_cylinder.json", {"discretisation.spacing": 2.5}, "load"),
+              ("pinched hemisphere", "pinched_hemisphere.json", {"discretisation.spacing": 0.2}, "load"),
+              ("pinched hemisphere", "pinched_hemisphere.json", {"discretisation.spacing": 0.1}, "load")]
+    for name, case, sets, probe in models:
+        la = load()
+        jd, out_d, cpu_d, _, rss_d = shellsph_median(exe, os.path.join(CASES, case),
+                                                     dict(sets, **{"analysis.linear_solver": "direct"}))
+        ji, out_i, cpu_i, _, rss_i = shellsph_median(exe, os.path.join(CASES, case),
+                                                     dict(sets, **{"analysis.linear_solver": "iterative"}))
+        fl = re.search(r"([0-9.e+]+) GFlop", out_d)
+        its = re.search(r"; CG (\d+) iterations in all", out_i)
+        solves = re.search(r"constraint rows: (\d+) solves", out_i)
+        ud, ui = jd["probes"][probe]["u"], ji["probes"][probe]["u"]
+        diff = math.dist(ud, ui) / max(math.hypot(*ud), 1e-300)
+        lines.append(f"| {name} | {jd['particles']} | {float(fl.group(1)) if fl else float('nan'):.3g} | {cpu_d:.2f} | "
+                     f"{rss_d / 1e6:.0f} MB | {cpu_i:.2f} | {rss_i / 1e6:.0f} MB | "
+                     f"{its.group(1) if its else '?'} ({solves.group(1) if solves else '?'}) | {cpu_i / cpu_d:.2f} | "
+                     f"{diff:.1e} | {la:.1f} |")
+        print(lines[-1], file=sys.stderr, flush=True)
 
 
 def part_direct(exe, lines):
@@ -600,7 +655,7 @@ def part_cap(exe, lines, reference_program):
 def main():
     exe = os.path.abspath(sys.argv[1])
     args = dict(zip(sys.argv[2::2], sys.argv[3::2]))
-    only = args.get("--only", "startup,scaling,direct,ratio,cantilever,methods,threads,cap").split(",")
+    only = args.get("--only", "startup,scaling,solvers,direct,ratio,cantilever,methods,threads,cap").split(",")
     cap_reference = args.get("--cap-reference",
                              os.path.join(os.path.dirname(exe), "tests", "solver", "solver_cap_reference"))
     if any(p in only for p in ("ratio",)) and not shutil.which("ccx"):
@@ -608,7 +663,8 @@ def main():
                  "or leave the part out (--only scaling,cantilever,methods,threads)")
     # Date and machine: the header of the document this goes into (tools/report.py).
     lines = [f"Printed by `benchmarks/statics.py`; load average at start {load():.1f}.", ""]
-    for name, fn in (("startup", part_startup), ("scaling", part_scaling), ("direct", part_direct),
+    for name, fn in (("startup", part_startup), ("scaling", part_scaling),
+                     ("solvers", part_solvers), ("direct", part_direct),
                      ("ratio", part_ratio), ("cantilever", part_cantilever),
                      ("methods", part_methods), ("threads", part_threads),
                      ("cap", lambda e, l: part_cap(e, l, cap_reference))):
