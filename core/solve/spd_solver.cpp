@@ -7,7 +7,6 @@
 #include <cstdlib>
 #include <dlfcn.h>
 #include <fstream>
-#include <mutex>
 #include <omp.h>
 #include <sstream>
 #include <stdexcept>
@@ -52,27 +51,37 @@ int default_envelope_size() {
   return 2000;
 }
 
+namespace {
 // The CHOLMOD module (cholmod_module.hpp), loaded once per process on first use and never
-// unloaded; the error says why when it cannot be.
-const CholmodApi& cholmod_module() {
-  static std::once_flag once;
-  static const CholmodApi* api = nullptr;
-  static std::string why;
-  std::call_once(once, [] {
+// unloaded; `why` says why when it could not be.
+struct ModuleLoad {
+  const CholmodApi* api = nullptr;
+  std::string why;
+};
+const ModuleLoad& cholmod_load() {
+  static const ModuleLoad load = [] {
 #ifdef SHELLSPH_CHOLMOD_MODULE_DIR
     const char* build_dir = SHELLSPH_CHOLMOD_MODULE_DIR;
 #else
     const char* build_dir = nullptr;
 #endif
-    api = io::open_module_api<CholmodApi>(
+    ModuleLoad l;
+    l.api = io::open_module_api<CholmodApi>(
         SHELLSPH_CHOLMOD_MODULE_FILE, build_dir, RTLD_LAZY | RTLD_LOCAL,
         SHELLSPH_CHOLMOD_MODULE_ENTRY, "CHOLMOD module",
-        [](const CholmodApi& a) { return a.version == kCholmodModuleVersion; }, why);
-  });
-  if (!api)
-    throw std::runtime_error("the sparse direct solver (CHOLMOD) could not be loaded (" + why +
+        [](const CholmodApi& a) { return a.version == kCholmodModuleVersion; }, l.why);
+    return l;
+  }();
+  return load;
+}
+}  // namespace
+
+const CholmodApi& cholmod_module() {
+  const ModuleLoad& l = cholmod_load();
+  if (!l.api)
+    throw std::runtime_error("the sparse direct solver (CHOLMOD) could not be loaded (" + l.why +
                              "): use analysis.linear_solver = iterative");
-  return *api;
+  return *l.api;
 }
 
 namespace {
@@ -708,12 +717,12 @@ void SpdSolver::factorise_coarse(const UpperCsc& k) {
   if (m.Lc) cholmod_module().free_factor(&m.Lc, &m.cm);
   m.coarse_bytes = 0, coarse_note_.clear();
   if (m.coarse.empty() || static_cast<int>(m.coarse.aggregate.size()) != k.n) return;
-  try {
-    m.start();
-  } catch (const std::runtime_error& e) {
-    coarse_note_ = std::string("coarse level left out (") + e.what() + ")";
+  if (!cholmod_load().api) {  // CG runs without its coarse level, and says why
+    coarse_note_ = "coarse level left out (CHOLMOD, which factorises it, could not be loaded: " +
+                   cholmod_load().why + ")";
     return;
   }
+  m.start();
   const UpperCsc a = coarse_matrix(k, m.runs, m.coarse);
   const BlasTeam team(false);
   cholmod_sparse h = m.header(a);
