@@ -71,16 +71,22 @@ def run_child(cmd, cwd=None, threads=1, wait=None, extra_env=None):
     return out, ru.ru_utime + ru.ru_stime, wall, ru.ru_maxrss * 1024.0
 
 
+MEDIAN_RUNS = {}  # shellsph_median's results by model: a part that asks for a model run before reuses it
+
+
 def shellsph_median(exe, case, sets, repeats=3, threads=1, key=2):
     """The run of median time among `repeats` runs of the same model (key 2: CPU, 3: wall): a single
     run varies by a third with what else the machine is doing, enough to move a slope."""
     global LAST_SYSTEM_CPU
-    runs = []
-    for _ in range(repeats):
-        r = shellsph(exe, case, sets, threads)
-        runs.append((r, LAST_SYSTEM_CPU))
-    runs.sort(key=lambda rs: rs[0][key])
-    chosen, LAST_SYSTEM_CPU = runs[len(runs) // 2]  # the kernel's share of the run chosen
+    model = (exe, case, tuple(sorted((k, str(v)) for k, v in sets.items())), repeats, threads, key)
+    if model not in MEDIAN_RUNS:
+        runs = []
+        for _ in range(repeats):
+            r = shellsph(exe, case, sets, threads)
+            runs.append((r, LAST_SYSTEM_CPU))
+        runs.sort(key=lambda rs: rs[0][key])
+        MEDIAN_RUNS[model] = runs[len(runs) // 2]
+    chosen, LAST_SYSTEM_CPU = MEDIAN_RUNS[model]  # the kernel's share of the run chosen
     return chosen
 
 
@@ -225,7 +231,8 @@ def part_scaling(exe, lines):
     pts, flop_pts = [], []
     for n in (32, 45, 71, 100, 141):
         la = load()
-        js, out, cpu, wall, rss = shellsph_median(exe, os.path.join(CASES, "clamped_plate.json"), plate(n))
+        js, out, cpu, wall, rss = shellsph_median(exe, os.path.join(CASES, "clamped_plate.json"),
+                                                  dict(plate(n), **{"analysis.linear_solver": "direct"}))
         m = re.search(r"(\d+) equations.*?CHOLMOD.*?: ([0-9.e+]+) entries in L, ([0-9.]+ [MG]B), ([0-9.e+]+) GFlop",
                       out)
         eq, nnz, fac, gflop = (m.group(1), float(m.group(2)), m.group(3), float(m.group(4))) if m else ("?", 0, "?", 0)
@@ -342,7 +349,7 @@ def part_solvers(exe, lines):
                  "fits): the thin clamped plate of the sweep, the pinched cylinder (R/t = 100) and the pinched "
                  "hemisphere (R/t = 250) at two spacings each; whole-process CPU and peak memory of the run of median "
                  "CPU of 3, one thread; CG iterations over the augmented Lagrangian's solves; the probe's deflection by CG against "
-                 "the direct one.\n")
+                 "the direct one. (The plate's rows are the runs of the sweep above when both parts run.)\n")
     lines.append("| model | particles | GFlop of the factor | direct CPU [s] | direct memory | CG CPU [s] | CG memory | "
                  "CG iterations (solves) | CG / direct CPU | deflection difference | load avg |")
     lines.append("|---|---|---|---|---|---|---|---|---|---|---|")
